@@ -1,0 +1,1 @@
+# granvdw-analyze executable

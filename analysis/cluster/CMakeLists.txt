@@ -1,0 +1,1 @@
+# sources of the cluster family: target_sources(granvdw_analysis PRIVATE ...)

@@ -1,0 +1,1 @@
+# sources of the density family: target_sources(granvdw_analysis PRIVATE ...)

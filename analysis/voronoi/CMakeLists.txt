@@ -1,0 +1,1 @@
+# sources of the voronoi family: target_sources(granvdw_analysis PRIVATE ...)

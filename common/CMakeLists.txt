@@ -1,0 +1,14 @@
+add_library(granvdw_common
+  src/config.cpp
+  src/h5md_reader.cpp
+  src/h5md_writer.cpp
+  src/hdf5.cpp
+  src/log.cpp
+  src/neighbor_list.cpp
+  src/params.cpp
+)
+target_include_directories(granvdw_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(granvdw_common PUBLIC GRANVDW_VERSION="${PROJECT_VERSION}")
+target_include_directories(granvdw_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(granvdw_common PUBLIC ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX
+                      PRIVATE tomlplusplus::tomlplusplus)

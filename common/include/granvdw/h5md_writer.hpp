@@ -1,0 +1,49 @@
+#pragma once
+// Writes one run as an H5MD 1.1 file: /h5md, /particles/all/{box,position,
+// velocity}, /observables/* time series and /parameters. The file is in SWMR
+// mode and flushed after every frame, so a killed run stays readable.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "granvdw/hdf5.hpp"
+
+namespace granvdw {
+
+struct SeriesSpec {
+  std::string name, unit;
+  int width = 1;  // values per row
+};
+
+struct H5mdLayout {
+  std::size_t n = 0;
+  double lx = 0, ly = 0, lz = 0;  // m; lz is the wall gap
+  bool velocities = true;
+  bool double_precision = false;
+  std::string config_toml;  // resolved configuration, stored in /parameters
+  std::vector<SeriesSpec> observables;
+};
+
+class H5mdWriter {
+ public:
+  // Fails if `path` exists unless `overwrite`.
+  static H5mdWriter create(const std::string& path, const H5mdLayout& layout, bool overwrite);
+  // Reopens a run for appending; drops rows written after `last_step`.
+  static H5mdWriter append(const std::string& path, const H5mdLayout& layout, std::int64_t last_step);
+
+  void write_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
+                   const double* vx, const double* vy, const double* vz, double zlo, double zhi);
+  // One row of every observable, in layout order (width values each).
+  void write_observables(std::int64_t step, double time, const std::vector<double>& values);
+  void flush();
+  const std::string& path() const { return path_; }
+
+ private:
+  H5mdWriter() = default;
+  void start_swmr();
+  std::string path_;
+  H5mdLayout layout_;
+  h5::Id file_;
+};
+
+}  // namespace granvdw

@@ -1,0 +1,60 @@
+#pragma once
+// Thin RAII and helper layer over the HDF5 C API, shared by the H5MD writer,
+// the reader, checkpoints and the analyzer's output.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace granvdw::h5 {
+
+// Owns one HDF5 identifier; closes it with the matching H5*close.
+class Id {
+ public:
+  Id() = default;
+  explicit Id(hid_t id) : id_(id) {}
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  Id(Id&& o) noexcept : id_(o.id_) { o.id_ = -1; }
+  Id& operator=(Id&& o) noexcept;
+  ~Id();
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+};
+
+// Quiet the library's own error stack printing; we report errors ourselves.
+void silence_errors();
+
+bool exists(hid_t loc, const std::string& path);  // every link on the path
+Id open_group(hid_t loc, const std::string& path, const std::string& file);
+Id create_group(hid_t loc, const std::string& path);  // intermediate groups too
+Id open_dataset(hid_t loc, const std::string& path, const std::string& file);
+
+// Fixed-length ASCII strings, as H5MD requires.
+void write_attr(hid_t obj, const std::string& name, const std::string& value);
+void write_attr(hid_t obj, const std::string& name, const std::vector<std::string>& values);
+void write_attr(hid_t obj, const std::string& name, double value);
+void write_attr(hid_t obj, const std::string& name, std::int64_t value);
+void write_attr(hid_t obj, const std::string& name, const std::vector<int>& values);
+bool has_attr(hid_t obj, const std::string& name);
+std::string read_attr_string(hid_t obj, const std::string& name);  // fixed or variable length
+std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name);
+double read_attr_double(hid_t obj, const std::string& name);
+
+std::vector<hsize_t> shape(hid_t dset);
+
+// Scalar string dataset (used for the resolved configuration text).
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& text);
+std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file);
+
+// Contiguous (uncompressed) float64 dataset written whole; for checkpoints.
+void write_array(hid_t loc, const std::string& name, const std::vector<double>& v,
+                 const std::vector<hsize_t>& dims);
+std::vector<double> read_array(hid_t loc, const std::string& name, const std::string& file);
+
+}  // namespace granvdw::h5

@@ -1,0 +1,57 @@
+#pragma once
+// Neighbour search shared by the simulator (Verlet list with skin) and the
+// analyzer (bonds within r_c): a cell grid, periodic in x and y, open in z,
+// and a full neighbour list in compressed-row form.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "granvdw/box.hpp"
+
+namespace granvdw {
+
+// Each pair appears twice (i in j's row and j in i's row); rows are sorted by
+// index, so the list -- and every sum over it -- is the same whatever the
+// thread count or the order in which cells were visited.
+struct NeighborList {
+  std::vector<std::uint32_t> offset{0};  // n + 1 entries
+  std::vector<std::uint32_t> index;
+
+  std::size_t size() const { return offset.size() - 1; }
+  std::span<const std::uint32_t> of(std::size_t i) const {
+    return {index.data() + offset[i], index.data() + offset[i + 1]};
+  }
+  std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
+};
+
+// Cells of edge >= cutoff. Periodic directions use the minimum image, so the
+// cut-off must stay below half of lx and ly.
+class CellGrid {
+ public:
+  void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+             const Box& box, double cutoff);
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nz() const { return nz_; }
+  std::size_t cell_of(std::size_t i) const { return cell_of_[i]; }
+  // Particles of cell c, in ascending index order.
+  std::span<const std::uint32_t> particles(std::size_t c) const {
+    return {sorted_.data() + start_[c], sorted_.data() + start_[c + 1]};
+  }
+  // The distinct cells adjacent to (and including) c, periodic in x and y.
+  int neighbor_cells(std::size_t c, std::size_t out[27]) const;
+
+ private:
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  double zmin_ = 0, hx_ = 0, hy_ = 0, hz_ = 0;
+  std::vector<std::uint32_t> cell_of_, start_, sorted_;
+};
+
+// All pairs with centre distance < cutoff (minimum image in x, y).
+void build_neighbor_list(std::span<const double> x, std::span<const double> y,
+                         std::span<const double> z, const Box& box, double cutoff,
+                         NeighborList& out);
+
+}  // namespace granvdw

@@ -1,0 +1,4 @@
+#pragma once
+namespace granvdw {
+inline constexpr const char* kVersion = GRANVDW_VERSION;
+}

@@ -1,0 +1,222 @@
+#include "granvdw/h5md_writer.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <toml++/toml.h>
+
+#include "granvdw/error.hpp"
+#include "granvdw/version.hpp"
+
+namespace granvdw {
+namespace {
+
+using h5::Id;
+
+// Time-dependent element: step, time and value datasets, all growing in
+// their first dimension.
+void create_element(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& row,
+                    const std::string& unit, hsize_t chunk_rows, bool compress) {
+  Id g = h5::create_group(parent, name);
+  auto make = [&](const char* dname, hid_t t, const std::vector<hsize_t>& r, hsize_t crow, bool nan_fill,
+                  bool zip) {
+    std::vector<hsize_t> dims{0}, maxd{H5S_UNLIMITED}, chunk{crow};
+    for (auto e : r) {
+      dims.push_back(e);
+      maxd.push_back(e);
+      chunk.push_back(e);
+    }
+    Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxd.data()));
+    Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
+    H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+    if (nan_fill) {  // an extended but unwritten (killed) frame reads as NaN
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      H5Pset_fill_value(dcpl, H5T_NATIVE_DOUBLE, &nan);
+    }
+    if (zip) {
+      H5Pset_shuffle(dcpl);
+      H5Pset_deflate(dcpl, 1);
+    }
+    Id d(H5Dcreate2(g, dname, t, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+    if (!d.valid()) fail(name, "cannot create dataset");
+    return d;
+  };
+  make("step", H5T_STD_I64LE, {}, 1024, false, false);
+  Id t = make("time", H5T_IEEE_F64LE, {}, 1024, false, false);
+  h5::write_attr(t, "unit", std::string("s"));
+  const bool is_float = H5Tget_class(type) == H5T_FLOAT;
+  Id v = make("value", type, row, chunk_rows, is_float, compress);
+  if (!unit.empty()) h5::write_attr(v, "unit", unit);
+}
+
+hsize_t rows(hid_t d) { return h5::shape(d).at(0); }
+
+void append_row(hid_t parent, const std::string& path, hid_t memtype, const void* data) {
+  Id d(H5Dopen2(parent, path.c_str(), H5P_DEFAULT));
+  if (!d.valid()) fail(path, "cannot open dataset for appending");
+  auto dims = h5::shape(d);
+  const hsize_t at = dims[0];
+  dims[0] = at + 1;
+  H5Dset_extent(d, dims.data());
+  Id fspace(H5Dget_space(d));
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = at;
+  count[0] = 1;
+  H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  Id mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+  if (H5Dwrite(d, memtype, mspace, fspace, H5P_DEFAULT, data) < 0) fail(path, "write failed");
+}
+
+void append_element(hid_t parent, const std::string& name, std::int64_t step, double time, hid_t memtype,
+                    const void* value) {
+  // Value first, step last: a reader trusts the shortest of the three, so a
+  // row is visible only once it is complete.
+  append_row(parent, name + "/value", memtype, value);
+  append_row(parent, name + "/time", H5T_NATIVE_DOUBLE, &time);
+  append_row(parent, name + "/step", H5T_NATIVE_INT64, &step);
+}
+
+// Keep only rows with step <= last_step.
+void truncate_element(hid_t parent, const std::string& name, std::int64_t last_step) {
+  Id sd(H5Dopen2(parent, (name + "/step").c_str(), H5P_DEFAULT));
+  std::vector<std::int64_t> steps(rows(sd));
+  if (!steps.empty()) H5Dread(sd, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data());
+  hsize_t keep = 0;
+  while (keep < steps.size() && steps[keep] <= last_step) ++keep;
+  for (const char* part : {"/step", "/time", "/value"}) {
+    Id d(H5Dopen2(parent, (name + part).c_str(), H5P_DEFAULT));
+    auto dims = h5::shape(d);
+    dims[0] = std::min<hsize_t>(keep, dims[0]);
+    H5Dset_extent(d, dims.data());
+  }
+}
+
+void write_parameters(hid_t file, const std::string& config_toml) {
+  Id p = h5::create_group(file, "parameters");
+  h5::write_attr(p, "program", std::string("granvdw-sim"));
+  h5::write_attr(p, "version", std::string(kVersion));
+  h5::write_string_dataset(p, "config", config_toml);
+  // Every key also as an attribute of /parameters/<section>, so that plain
+  // h5py scripts need no TOML parser.
+  const toml::table t = toml::parse(config_toml);
+  for (auto&& [sec, node] : t) {
+    Id g = h5::create_group(p, std::string(sec.str()));
+    for (auto&& [key, value] : *node.as_table()) {
+      const std::string k(key.str());
+      if (auto v = value.value_exact<double>()) h5::write_attr(g, k, *v);
+      else if (auto i = value.value_exact<std::int64_t>()) h5::write_attr(g, k, *i);
+      else if (auto b = value.value_exact<bool>()) h5::write_attr(g, k, static_cast<std::int64_t>(*b));
+      else if (auto s = value.value_exact<std::string>()) h5::write_attr(g, k, *s);
+    }
+  }
+}
+
+}  // namespace
+
+H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout, bool overwrite) {
+  h5::silence_errors();
+  if (std::filesystem::exists(path) && !overwrite)
+    fail(path, "exists; refusing to overwrite a trajectory (use --force, or --resume to continue it)");
+  H5mdWriter w;
+  w.path_ = path;
+  w.layout_ = layout;
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // needed for SWMR
+  w.file_ = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
+  if (!w.file_.valid()) fail(path, "cannot create HDF5 file");
+
+  Id h5md = h5::create_group(w.file_, "h5md");
+  h5::write_attr(h5md, "version", std::vector<int>{1, 1});
+  Id author = h5::create_group(h5md, "author");
+  const char* user = std::getenv("USER");
+  h5::write_attr(author, "name", std::string(user ? user : "unknown"));
+  Id creator = h5::create_group(h5md, "creator");
+  h5::write_attr(creator, "name", std::string("granvdw-sim"));
+  h5::write_attr(creator, "version", std::string(kVersion));
+
+  Id all = h5::create_group(w.file_, "particles/all");
+  Id box = h5::create_group(all, "box");
+  h5::write_attr(box, "dimension", static_cast<std::int64_t>(3));
+  h5::write_attr(box, "boundary", std::vector<std::string>{"periodic", "periodic", "none"});
+  h5::write_array(box, "edges", {layout.lx, layout.ly, layout.lz}, {3});
+  Id edges(H5Dopen2(box, "edges", H5P_DEFAULT));
+  h5::write_attr(edges, "unit", std::string("m"));
+
+  const hid_t ftype = layout.double_precision ? H5T_IEEE_F64LE : H5T_IEEE_F32LE;
+  const std::vector<hsize_t> row{layout.n, 3};
+  create_element(all, "position", ftype, row, "m", 1, true);
+  if (layout.velocities) create_element(all, "velocity", ftype, row, "m s-1", 1, true);
+
+  Id obs = h5::create_group(w.file_, "observables");
+  for (const auto& s : layout.observables) {
+    std::vector<hsize_t> r;
+    if (s.width > 1) r.push_back(static_cast<hsize_t>(s.width));
+    create_element(obs, s.name, H5T_IEEE_F64LE, r, s.unit, 256, false);
+  }
+  create_element(obs, "wall_position", H5T_IEEE_F64LE, {2}, "m", 256, false);
+  write_parameters(w.file_, layout.config_toml);
+  w.start_swmr();
+  return w;
+}
+
+H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout, std::int64_t last_step) {
+  h5::silence_errors();
+  H5mdWriter w;
+  w.path_ = path;
+  w.layout_ = layout;
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+  w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl));
+  if (!w.file_.valid()) fail(path, "cannot open trajectory for resuming");
+  Id all = h5::open_group(w.file_, "particles/all", path);
+  truncate_element(all, "position", last_step);
+  if (layout.velocities) truncate_element(all, "velocity", last_step);
+  Id obs = h5::open_group(w.file_, "observables", path);
+  for (const auto& s : layout.observables) truncate_element(obs, s.name, last_step);
+  truncate_element(obs, "wall_position", last_step);
+  w.start_swmr();
+  return w;
+}
+
+void H5mdWriter::start_swmr() {
+  if (H5Fstart_swmr_write(file_) < 0) fail(path_, "cannot enter SWMR write mode");
+}
+
+void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, const double* y,
+                             const double* z, const double* vx, const double* vy, const double* vz,
+                             double zlo, double zhi) {
+  const std::size_t n = layout_.n;
+  Id all(H5Gopen2(file_, "particles/all", H5P_DEFAULT));
+  std::vector<double> buf(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    buf[3 * i] = x[i];
+    buf[3 * i + 1] = y[i];
+    buf[3 * i + 2] = z[i];
+  }
+  append_element(all, "position", step, time, H5T_NATIVE_DOUBLE, buf.data());
+  if (layout_.velocities) {
+    for (std::size_t i = 0; i < n; ++i) {
+      buf[3 * i] = vx[i];
+      buf[3 * i + 1] = vy[i];
+      buf[3 * i + 2] = vz[i];
+    }
+    append_element(all, "velocity", step, time, H5T_NATIVE_DOUBLE, buf.data());
+  }
+  Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
+  const double walls[2] = {zlo, zhi};
+  append_element(obs, "wall_position", step, time, H5T_NATIVE_DOUBLE, walls);
+  flush();
+}
+
+void H5mdWriter::write_observables(std::int64_t step, double time, const std::vector<double>& values) {
+  Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
+  std::size_t k = 0;
+  for (const auto& s : layout_.observables) {
+    append_element(obs, s.name, step, time, H5T_NATIVE_DOUBLE, values.data() + k);
+    k += static_cast<std::size_t>(s.width);
+  }
+}
+
+void H5mdWriter::flush() { H5Fflush(file_, H5F_SCOPE_GLOBAL); }
+
+}  // namespace granvdw

@@ -1,0 +1,221 @@
+#include "granvdw/hdf5.hpp"
+
+#include "granvdw/error.hpp"
+
+namespace granvdw::h5 {
+
+Id& Id::operator=(Id&& o) noexcept {
+  if (this != &o) {
+    this->~Id();
+    id_ = o.id_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+Id::~Id() {
+  if (id_ < 0) return;
+  switch (H5Iget_type(id_)) {
+    case H5I_FILE: H5Fclose(id_); break;
+    case H5I_GROUP: H5Gclose(id_); break;
+    case H5I_DATASET: H5Dclose(id_); break;
+    case H5I_DATASPACE: H5Sclose(id_); break;
+    case H5I_DATATYPE: H5Tclose(id_); break;
+    case H5I_ATTR: H5Aclose(id_); break;
+    case H5I_GENPROP_LST: H5Pclose(id_); break;
+    default: break;
+  }
+  id_ = -1;
+}
+
+void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+bool exists(hid_t loc, const std::string& path) {
+  std::string partial;
+  std::size_t pos = 0;
+  while (pos != std::string::npos) {
+    const std::size_t next = path.find('/', pos + 1);
+    partial = path.substr(0, next);
+    if (!partial.empty() && partial != "/" && H5Lexists(loc, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+    pos = next;
+  }
+  return true;
+}
+
+Id open_group(hid_t loc, const std::string& path, const std::string& file) {
+  if (!exists(loc, path)) fail(file, "missing group " + path);
+  Id g(H5Gopen2(loc, path.c_str(), H5P_DEFAULT));
+  if (!g.valid()) fail(file, "cannot open group " + path);
+  return g;
+}
+
+Id create_group(hid_t loc, const std::string& path) {
+  Id lcpl(H5Pcreate(H5P_LINK_CREATE));
+  H5Pset_create_intermediate_group(lcpl, 1);
+  Id g(H5Gcreate2(loc, path.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT));
+  if (!g.valid()) fail(path, "cannot create HDF5 group");
+  return g;
+}
+
+Id open_dataset(hid_t loc, const std::string& path, const std::string& file) {
+  if (!exists(loc, path)) fail(file, "missing dataset " + path);
+  Id d(H5Dopen2(loc, path.c_str(), H5P_DEFAULT));
+  if (!d.valid()) fail(file, "cannot open dataset " + path);
+  return d;
+}
+
+namespace {
+Id fixed_string_type(std::size_t len) {
+  Id t(H5Tcopy(H5T_C_S1));
+  H5Tset_size(t, len == 0 ? 1 : len);
+  H5Tset_strpad(t, H5T_STR_NULLPAD);
+  H5Tset_cset(t, H5T_CSET_ASCII);
+  return t;
+}
+void replace_attr(hid_t obj, const std::string& name) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+}
+}  // namespace
+
+void write_attr(hid_t obj, const std::string& name, const std::string& value) {
+  replace_attr(obj, name);
+  Id t = fixed_string_type(value.size());
+  Id s(H5Screate(H5S_SCALAR));
+  Id a(H5Acreate2(obj, name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT));
+  H5Awrite(a, t, value.c_str());
+}
+
+void write_attr(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
+  replace_attr(obj, name);
+  std::size_t len = 1;
+  for (auto& v : values) len = std::max(len, v.size());
+  std::string buf(len * values.size(), '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) buf.replace(i * len, values[i].size(), values[i]);
+  Id t = fixed_string_type(len);
+  hsize_t n = values.size();
+  Id s(H5Screate_simple(1, &n, nullptr));
+  Id a(H5Acreate2(obj, name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT));
+  H5Awrite(a, t, buf.data());
+}
+
+void write_attr(hid_t obj, const std::string& name, double value) {
+  replace_attr(obj, name);
+  Id s(H5Screate(H5S_SCALAR));
+  Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT));
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+}
+
+void write_attr(hid_t obj, const std::string& name, std::int64_t value) {
+  replace_attr(obj, name);
+  Id s(H5Screate(H5S_SCALAR));
+  Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT64, s, H5P_DEFAULT, H5P_DEFAULT));
+  H5Awrite(a, H5T_NATIVE_INT64, &value);
+}
+
+void write_attr(hid_t obj, const std::string& name, const std::vector<int>& values) {
+  replace_attr(obj, name);
+  hsize_t n = values.size();
+  Id s(H5Screate_simple(1, &n, nullptr));
+  Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT32, s, H5P_DEFAULT, H5P_DEFAULT));
+  H5Awrite(a, H5T_NATIVE_INT, values.data());
+}
+
+bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+
+std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name) {
+  Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
+  if (!a.valid()) fail(name, "cannot open attribute");
+  Id ft(H5Aget_type(a));
+  if (H5Tget_class(ft) != H5T_STRING) fail(name, "attribute is not a string");
+  Id space(H5Aget_space(a));
+  const hssize_t n = std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space));
+  std::vector<std::string> out;
+  if (H5Tis_variable_str(ft) > 0) {
+    Id mt(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mt, H5T_VARIABLE);
+    std::vector<char*> ptrs(n, nullptr);
+    H5Aread(a, mt, ptrs.data());
+    for (auto* p : ptrs) out.emplace_back(p ? p : "");
+    H5Dvlen_reclaim(mt, space, H5P_DEFAULT, ptrs.data());
+  } else {
+    const std::size_t len = H5Tget_size(ft);
+    std::string buf(len * n, '\0');
+    Id mt(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mt, len);
+    H5Aread(a, mt, buf.data());
+    for (hssize_t i = 0; i < n; ++i) {
+      std::string s = buf.substr(i * len, len);
+      s.erase(s.find_last_not_of(std::string("\0 ", 2)) + 1);
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+std::string read_attr_string(hid_t obj, const std::string& name) { return read_attr_strings(obj, name).at(0); }
+
+double read_attr_double(hid_t obj, const std::string& name) {
+  Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
+  if (!a.valid()) fail(name, "cannot open attribute");
+  double v = 0;
+  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail(name, "attribute is not numeric");
+  return v;
+}
+
+std::vector<hsize_t> shape(hid_t dset) {
+  Id s(H5Dget_space(dset));
+  const int rank = H5Sget_simple_extent_ndims(s);
+  std::vector<hsize_t> dims(std::max(rank, 0));
+  if (rank > 0) H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+  return dims;
+}
+
+void write_string_dataset(hid_t loc, const std::string& name, const std::string& text) {
+  Id t = fixed_string_type(text.size());
+  Id s(H5Screate(H5S_SCALAR));
+  Id d(H5Dcreate2(loc, name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!d.valid()) fail(name, "cannot create string dataset");
+  H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+}
+
+std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file) {
+  Id d = open_dataset(loc, name, file);
+  Id ft(H5Dget_type(d));
+  if (H5Tget_class(ft) != H5T_STRING) fail(file, name + " is not a string dataset");
+  if (H5Tis_variable_str(ft) > 0) {
+    Id mt(H5Tcopy(H5T_C_S1));
+    H5Tset_size(mt, H5T_VARIABLE);
+    char* p = nullptr;
+    H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);
+    std::string s = p ? p : "";
+    Id space(H5Dget_space(d));
+    H5Dvlen_reclaim(mt, space, H5P_DEFAULT, &p);
+    return s;
+  }
+  std::string buf(H5Tget_size(ft), '\0');
+  Id mt(H5Tcopy(H5T_C_S1));
+  H5Tset_size(mt, buf.size());
+  H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+  buf.erase(buf.find_last_not_of('\0') + 1);
+  return buf;
+}
+
+void write_array(hid_t loc, const std::string& name, const std::vector<double>& v,
+                 const std::vector<hsize_t>& dims) {
+  Id s(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+  Id d(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!d.valid() || H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail(name, "cannot write dataset");
+}
+
+std::vector<double> read_array(hid_t loc, const std::string& name, const std::string& file) {
+  Id d = open_dataset(loc, name, file);
+  hsize_t n = 1;
+  for (auto e : shape(d)) n *= e;
+  std::vector<double> v(n);
+  if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail(file, "cannot read " + name);
+  return v;
+}
+
+}  // namespace granvdw::h5

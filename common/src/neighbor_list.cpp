@@ -1,0 +1,120 @@
+#include "granvdw/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "granvdw/error.hpp"
+
+namespace granvdw {
+namespace {
+
+// Offsets that visit each cell of a periodic row of n cells exactly once.
+int periodic_offsets(int n, int out[3]) {
+  if (n == 1) { out[0] = 0; return 1; }
+  if (n == 2) { out[0] = 0; out[1] = 1; return 2; }
+  out[0] = -1; out[1] = 0; out[2] = 1;
+  return 3;
+}
+
+}  // namespace
+
+void CellGrid::build(std::span<const double> x, std::span<const double> y,
+                     std::span<const double> z, const Box& box, double cutoff) {
+  const std::size_t n = x.size();
+  if (!(cutoff > 0) || cutoff >= 0.5 * std::min(box.lx, box.ly))
+    fail("neighbour search", "cut-off must be positive and below half the periodic box edges");
+  nx_ = std::max(1, static_cast<int>(box.lx / cutoff));
+  ny_ = std::max(1, static_cast<int>(box.ly / cutoff));
+  hx_ = box.lx / nx_;
+  hy_ = box.ly / ny_;
+  double zmin = box.zlo, zmax = box.zhi;
+  for (std::size_t i = 0; i < n; ++i) {
+    zmin = std::min(zmin, z[i]);
+    zmax = std::max(zmax, z[i]);
+  }
+  zmin_ = zmin;
+  nz_ = std::max(1, static_cast<int>((zmax - zmin) / cutoff));
+  hz_ = std::max((zmax - zmin) / nz_, cutoff);
+
+  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_ * nz_;
+  cell_of_.resize(n);
+  start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int ix = static_cast<int>(Box::wrap(x[i], box.lx) / hx_);
+    int iy = static_cast<int>(Box::wrap(y[i], box.ly) / hy_);
+    int iz = static_cast<int>((z[i] - zmin_) / hz_);
+    ix = std::clamp(ix, 0, nx_ - 1);
+    iy = std::clamp(iy, 0, ny_ - 1);
+    iz = std::clamp(iz, 0, nz_ - 1);
+    const std::size_t c = (static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix;
+    cell_of_[i] = static_cast<std::uint32_t>(c);
+    ++start_[c + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start_[c + 1] += start_[c];
+  sorted_.resize(n);
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+int CellGrid::neighbor_cells(std::size_t c, std::size_t out[27]) const {
+  const int ix = static_cast<int>(c % nx_);
+  const int iy = static_cast<int>((c / nx_) % ny_);
+  const int iz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
+  int ox[3], oy[3];
+  const int nox = periodic_offsets(nx_, ox), noy = periodic_offsets(ny_, oy);
+  int k = 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int jz = iz + dz;
+    if (jz < 0 || jz >= nz_) continue;
+    for (int b = 0; b < noy; ++b) {
+      const int jy = (iy + oy[b] + ny_) % ny_;
+      for (int a = 0; a < nox; ++a) {
+        const int jx = (ix + ox[a] + nx_) % nx_;
+        out[k++] = (static_cast<std::size_t>(jz) * ny_ + jy) * nx_ + jx;
+      }
+    }
+  }
+  return k;
+}
+
+void build_neighbor_list(std::span<const double> x, std::span<const double> y,
+                         std::span<const double> z, const Box& box, double cutoff,
+                         NeighborList& out) {
+  const std::size_t n = x.size();
+  CellGrid grid;
+  grid.build(x, y, z, box, cutoff);
+  const double rc2 = cutoff * cutoff;
+
+  // Two passes (count, then fill) keep the build parallel and deterministic.
+  std::vector<std::uint32_t> count(n, 0);
+  auto visit = [&](std::size_t i, auto&& emit) {
+    std::size_t cells[27];
+    const int nc = grid.neighbor_cells(grid.cell_of(i), cells);
+    for (int k = 0; k < nc; ++k)
+      for (std::uint32_t j : grid.particles(cells[k])) {
+        if (j == i) continue;
+        double dx = x[j] - x[i], dy = y[j] - y[i];
+        const double dz = z[j] - z[i];
+        box.minimum_image(dx, dy);
+        if (dx * dx + dy * dy + dz * dz < rc2) emit(j);
+      }
+  };
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t c = 0;
+    visit(i, [&](std::uint32_t) { ++c; });
+    count[i] = c;
+  }
+  out.offset.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
+  out.index.resize(out.offset[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t* row = out.index.data() + out.offset[i];
+    std::uint32_t k = 0;
+    visit(i, [&](std::uint32_t j) { row[k++] = j; });
+    std::sort(row, row + k);
+  }
+}
+
+}  // namespace granvdw

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# granvdw_test(name SOURCES a.cpp ... LIBS lib ...): one GoogleTest binary,
+# its tests registered with CTest one by one.
+function(granvdw_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    GRANVDW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GRANVDW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+find_program(PYTHON3_DEBIAN NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+add_subdirectory(common)
+add_subdirectory(sim)
+add_subdirectory(analysis)

@@ -1,0 +1,5 @@
+add_subdirectory(order)
+add_subdirectory(cluster)
+add_subdirectory(voronoi)
+add_subdirectory(density)
+add_subdirectory(phase)

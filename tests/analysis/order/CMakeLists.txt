@@ -1,0 +1,1 @@
+# tests of the order family: granvdw_test(NAME SOURCES ... LIBS granvdw_analysis)
