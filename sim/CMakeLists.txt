@@ -1,1 +1,16 @@
+add_library(granvdw_sim STATIC
+  checkpoint.cpp
+  forces.cpp
+  init.cpp
+  progress.cpp
+  run.cpp
+  signals.cpp
+  simulation.cpp
+  verlet_list.cpp
+)
+target_include_directories(granvdw_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(granvdw_sim PUBLIC granvdw_common)
 
+add_executable(granvdw-sim main.cpp)
+target_link_libraries(granvdw-sim PRIVATE granvdw_sim CLI11::CLI11)
+install(TARGETS granvdw-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,129 @@
+#include "forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace granvdw {
+
+void compute_accelerations(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w,
+                           double g, double dt, double* ax, double* ay, double* az, double* p_diss,
+                           double* p_wall) {
+  const std::size_t n = s.size();
+  const double* x = s.x.data();
+  const double* y = s.y.data();
+  const double* z = s.z.data();
+  const double* vx = s.vx.data();
+  const double* vy = s.vy.data();
+  const double* vz = s.vz.data();
+  const double* px = s.ax.data();
+  const double* py = s.ay.data();
+  const double* pz = s.az.data();
+  const double hdt = 0.5 * dt, inv_m = 1 / ff.m, r = 0.5 * ff.d;
+  const double rc2 = ff.r_cut * ff.r_cut, d = ff.d, k = ff.k, mu = ff.mu;
+  const double hx = 0.5 * w.lx, hy = 0.5 * w.ly;
+  const std::uint32_t* off = nl.offset.data();
+  const std::uint32_t* idx = nl.index.data();
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
+    double fx = 0, fy = 0, fz = 0, diss = 0;
+    for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) {
+      const std::uint32_t j = idx[q];
+      double dx = x[j] - x[i], dy = y[j] - y[i];
+      const double dz = z[j] - z[i];
+      dx -= dx > hx ? w.lx : (dx < -hx ? -w.lx : 0.0);
+      dy -= dy > hy ? w.ly : (dy < -hy ? -w.ly : 0.0);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= rc2) continue;
+      const double dist = std::sqrt(r2), inv = 1 / dist;
+      const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+      const double h = dist - d;
+      double fn = ff.vdw.force(h);  // along n: towards j
+      if (h < 0) {
+        const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
+                          (vz[j] + hdt * pz[j] - uzi) * nz;
+        fn += k * h + mu * vn;  // -k delta + mu v_n
+        diss += 0.5 * mu * vn * vn;
+      }
+      fx += fn * nx;
+      fy += fn * ny;
+      fz += fn * nz;
+    }
+    double pw = 0;
+    const double db = r - (z[i] - w.zlo);
+    if (db > 0) {
+      const double rel = w.velocity - uzi;
+      const double f = k * db + ff.mu_wall * rel;
+      fz += f;
+      pw += f * w.velocity;
+      diss += ff.mu_wall * rel * rel;
+    }
+    const double dt_ = r - (w.zhi - z[i]);
+    if (dt_ > 0) {
+      const double rel = w.velocity - uzi;
+      const double f = -k * dt_ + ff.mu_wall * rel;
+      fz += f;
+      pw += f * w.velocity;
+      diss += ff.mu_wall * rel * rel;
+    }
+    ax[i] = fx * inv_m;
+    ay[i] = fy * inv_m;
+    az[i] = fz * inv_m - g;
+    p_diss[i] = diss;
+    p_wall[i] = pw;
+  }
+}
+
+Contacts measure_contacts(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w) {
+  const std::size_t n = s.size();
+  const double rc2 = ff.r_cut * ff.r_cut, r = 0.5 * ff.d;
+  std::vector<double> el(n), vd(n), ov(n);
+  std::vector<std::int64_t> pc(n), wc(n), bo(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double e = 0, v = 0, o = 0;
+    std::int64_t c = 0, b = 0, cw = 0;
+    for (std::uint32_t j : nl.of(i)) {
+      if (j < i) continue;  // each pair once
+      double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
+      const double dz = s.z[j] - s.z[i];
+      Box{w.lx, w.ly, 0, 0}.minimum_image(dx, dy);
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= rc2) continue;
+      const double h = std::sqrt(r2) - ff.d;
+      v += ff.vdw.energy(h);
+      if (h < ff.vdw.h_cut && ff.vdw.model != VdwModel::off) ++b;
+      if (h < 0) {
+        e += 0.5 * ff.k * h * h;
+        o = std::max(o, -h);
+        ++c;
+      }
+    }
+    for (const double db : {r - (s.z[i] - w.zlo), r - (w.zhi - s.z[i])})
+      if (db > 0) {
+        e += 0.5 * ff.k * db * db;
+        o = std::max(o, db);
+        ++cw;
+      }
+    el[i] = e;
+    vd[i] = v;
+    ov[i] = o;
+    pc[i] = c;
+    wc[i] = cw;
+    bo[i] = b;
+  }
+  Contacts out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out.elastic += el[i];
+    out.vdw += vd[i];
+    out.max_overlap = std::max(out.max_overlap, ov[i]);
+    out.pair_contacts += pc[i];
+    out.wall_contacts += wc[i];
+    out.bonds += bo[i];
+  }
+  out.max_overlap /= ff.d;
+  return out;
+}
+
+}  // namespace granvdw

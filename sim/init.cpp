@@ -1,0 +1,200 @@
+#include "init.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "granvdw/error.hpp"
+#include "granvdw/h5md_reader.hpp"
+#include "granvdw/log.hpp"
+#include "granvdw/neighbor_list.hpp"
+
+namespace granvdw {
+namespace {
+
+// Hash grid of cell edge d for overlap tests during placement.
+class PlacementGrid {
+ public:
+  PlacementGrid(const Params& p) : d_(p.d), lx_(p.lx), ly_(p.ly) {
+    nx_ = std::max(1, static_cast<int>(p.lx / p.d));
+    ny_ = std::max(1, static_cast<int>(p.ly / p.d));
+    nz_ = std::max(1, static_cast<int>(p.L / p.d) + 2);
+    cells_.resize(static_cast<std::size_t>(nx_) * ny_ * nz_);
+  }
+  void add(const State& s, std::size_t i) { cells_[cell(s.x[i], s.y[i], s.z[i])].push_back(i); }
+  bool free(const State& s, double x, double y, double z) const {
+    const int cx = ix(x), cy = iy(y), cz = iz(z);
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int c = -1; c <= 1; ++c) {
+          const int kz = cz + c;
+          if (kz < 0 || kz >= nz_) continue;
+          const std::size_t k = (static_cast<std::size_t>(kz) * ny_ + (cy + b + ny_) % ny_) * nx_ + (cx + a + nx_) % nx_;
+          for (std::size_t j : cells_[k]) {
+            double dx = s.x[j] - x, dy = s.y[j] - y;
+            const double dz = s.z[j] - z;
+            Box{lx_, ly_, 0, 0}.minimum_image(dx, dy);
+            if (dx * dx + dy * dy + dz * dz < d_ * d_) return false;
+          }
+        }
+    return true;
+  }
+
+ private:
+  int ix(double x) const { return std::min(nx_ - 1, static_cast<int>(x / lx_ * nx_)); }
+  int iy(double y) const { return std::min(ny_ - 1, static_cast<int>(y / ly_ * ny_)); }
+  int iz(double z) const { return std::clamp(static_cast<int>(z / d_), 0, nz_ - 1); }
+  std::size_t cell(double x, double y, double z) const {
+    return (static_cast<std::size_t>(iz(z)) * ny_ + iy(y)) * nx_ + ix(x);
+  }
+  double d_, lx_, ly_;
+  int nx_, ny_, nz_;
+  std::vector<std::vector<std::size_t>> cells_;
+};
+
+State from_file(const Config& c, const Params& p, std::mt19937_64& rng, std::string& what) {
+  const H5mdReader r(c.init.from);
+  for (const auto& w : r.warnings()) log::warn(w);
+  const std::int64_t nf = static_cast<std::int64_t>(r.n_frames());
+  const std::int64_t f = c.init.frame < 0 ? nf + c.init.frame : c.init.frame;
+  if (nf == 0 || f < 0 || f >= nf)
+    fail("init.frame", "frame " + std::to_string(c.init.frame) + " does not exist in " + c.init.from + " (" +
+                           std::to_string(nf) + " frames)");
+  const Box b = r.box(static_cast<std::size_t>(f));
+  auto close = [](double a, double bb) { return std::fabs(a - bb) <= 1e-6 * std::fabs(bb); };
+  if (!close(b.lx, p.lx) || !close(b.ly, p.ly))
+    fail("init.from", c.init.from + " has a box of " + std::to_string(b.lx / p.d) + " d x " +
+                          std::to_string(b.ly / p.d) + " d, the configuration " + std::to_string(p.lx / p.d) +
+                          " d x " + std::to_string(p.ly / p.d) + " d");
+  State s;
+  s.resize(r.n_particles());
+  r.positions(static_cast<std::size_t>(f), s.x, s.y, s.z);
+  // Keep each particle's distance from the bottom wall: the run starts with
+  // the wall at z = 0.
+  for (auto& z : s.z) z -= b.zlo;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.z[i] < 0 || s.z[i] > p.L)
+      fail("init.from", c.init.from + " frame " + std::to_string(f) + ": particle " + std::to_string(i) +
+                            " lies outside the wall gap of this configuration");
+  }
+  if (r.has_velocities()) {
+    r.velocities(static_cast<std::size_t>(f), s.vx, s.vy, s.vz);
+  } else {
+    random_velocities(s, c.init.speed.value_or(p.amplitude * p.omega), rng);
+  }
+  what = "frame " + std::to_string(f) + " (step " + std::to_string(r.step(static_cast<std::size_t>(f))) +
+         ") of " + c.init.from + (r.has_velocities() ? "" : ", random velocities");
+  return s;
+}
+
+}  // namespace
+
+void random_velocities(State& s, double speed, std::mt19937_64& rng) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double a, b, c, r2;
+    do {
+      a = gauss(rng);
+      b = gauss(rng);
+      c = gauss(rng);
+      r2 = a * a + b * b + c * c;
+    } while (r2 < 1e-12);
+    const double f = speed / std::sqrt(r2);
+    s.vx[i] = a * f;
+    s.vy[i] = b * f;
+    s.vz[i] = c * f;
+  }
+}
+
+void place_random(State& s, std::size_t first, std::size_t n, double x0, double x1, const Params& p,
+                  std::mt19937_64& rng) {
+  PlacementGrid grid(p);
+  for (std::size_t j = 0; j < first; ++j) grid.add(s, j);
+  std::uniform_real_distribution<double> ux(x0, x1), uy(0, p.ly), uz(0.5 * p.d, p.L - 0.5 * p.d);
+  const std::size_t max_tries = 2000 + 200 * n;
+  std::size_t tries = 0;
+  for (std::size_t i = first; i < first + n; ++i) {
+    for (;;) {
+      if (++tries > max_tries)
+        fail("system", "could not place " + std::to_string(n) + " non-overlapping spheres at random (placed " +
+                           std::to_string(i - first) + "); lower the filling fraction or use init.mode = \"crystal\"");
+      const double x = Box::wrap(ux(rng), p.lx), y = uy(rng), z = uz(rng);
+      if (grid.free(s, x, y, z)) {
+        s.x[i] = x;
+        s.y[i] = y;
+        s.z[i] = z;
+        grid.add(s, i);
+        break;
+      }
+    }
+  }
+}
+
+double place_crystal(State& s, std::size_t count, Lattice lattice, const Params& p) {
+  // Triangular layers parallel to the walls; rows along y must be even in
+  // number and fit the periodic ly, so the row spacing is stretched slightly.
+  const double d = p.d;
+  int rows = static_cast<int>(p.ly / (d * std::sqrt(3.0) / 2));
+  rows -= rows % 2;
+  if (rows < 2) fail("box.ly", "too small for a crystal layer");
+  const double dy = p.ly / rows, dx = d * 1.0000001;
+  const double dz = d * std::sqrt(2.0 / 3.0);
+  const int layers = static_cast<int>((p.L - d) / dz) + 1;
+  const double z0 = 0.5 * d + 0.5 * ((p.L - d) - (layers - 1) * dz);  // centred between the walls
+  std::size_t placed = 0;
+  double xmax = 0;
+  for (int col = 0; placed < count; ++col) {
+    for (int layer = 0; layer < layers && placed < count; ++layer) {
+      // ABC (fcc) or AB (hcp) stacking: shift each layer by a third of a cell.
+      const int shift = lattice == Lattice::fcc ? layer % 3 : layer % 2;
+      for (int row = 0; row < rows && placed < count; ++row) {
+        const double x = (col + 0.5 * (row % 2) + shift / 3.0) * dx;
+        const double y = (row + shift / 3.0) * dy;
+        if (x + 0.5 * d > p.lx - 0.5 * d) fail("init.crystal_fraction", "crystal does not fit in the box");
+        s.x[placed] = x;
+        s.y[placed] = Box::wrap(y, p.ly);
+        s.z[placed] = z0 + layer * dz;
+        xmax = std::max(xmax, x);
+        ++placed;
+      }
+    }
+  }
+  return xmax + d;
+}
+
+InitialState make_initial_state(const Config& c, const Params& p) {
+  InitialState out;
+  std::mt19937_64 rng(c.init.seed);
+  const double speed = c.init.speed.value_or(p.amplitude * p.omega);
+  State& s = out.state;
+  switch (c.init.mode) {
+    case InitMode::random: {
+      s.resize(static_cast<std::size_t>(p.n));
+      place_random(s, 0, s.size(), 0, p.lx, p, rng);
+      random_velocities(s, speed, rng);
+      out.description = "random gas, seed " + std::to_string(c.init.seed);
+      break;
+    }
+    case InitMode::crystal: {
+      s.resize(static_cast<std::size_t>(p.n));
+      const auto nc = static_cast<std::size_t>(std::llround(c.init.crystal_fraction * p.n));
+      const double extent = place_crystal(s, nc, c.init.lattice, p);
+      place_random(s, nc, s.size() - nc, extent, p.lx, p, rng);
+      random_velocities(s, speed, rng);
+      for (std::size_t i = 0; i < nc; ++i) s.vx[i] = s.vy[i] = s.vz[i] = 0;  // the crystal starts at rest
+      out.description = std::to_string(nc) + "-particle " + to_string(c.init.lattice) + " slab plus gas, seed " +
+                        std::to_string(c.init.seed);
+      break;
+    }
+    case InitMode::file: {
+      s = from_file(c, p, rng, out.description);
+      break;
+    }
+  }
+  std::ostringstream rs;
+  rs << rng;
+  out.rng_state = rs.str();
+  return out;
+}
+
+}  // namespace granvdw

@@ -1,0 +1,67 @@
+#pragma once
+// One run's dynamics: leapfrog form of position Verlet with the predicted
+// full-step velocity in the dashpots (physics.md 3), the vibrating walls and
+// the Verlet list. Output and bookkeeping live elsewhere (run.hpp).
+#include <cstdint>
+#include <vector>
+
+#include "drive.hpp"
+#include "forces.hpp"
+#include "granvdw/config.hpp"
+#include "granvdw/params.hpp"
+#include "state.hpp"
+#include "verlet_list.hpp"
+
+namespace granvdw {
+
+// Observables of step n (energies with v^n = (v^{n-1/2} + v^{n+1/2})/2).
+struct Thermo {
+  std::int64_t step = 0;
+  double time = 0;
+  double kinetic = 0, elastic = 0, vdw = 0, gravity = 0, total = 0;
+  double wall_work = 0, dissipated = 0;  // cumulative since step 0
+  std::int64_t pair_contacts = 0, wall_contacts = 0, bonds = 0;
+  double max_overlap = 0;  // d
+  double zlo = 0, zhi = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(const Config& config, State initial);
+
+  // One step n -> n+1 is compute() then move(). Between the two, state()
+  // still holds r^n and, if compute was asked to measure, thermo() and
+  // velocity_x/y/z() describe step n: the moment to write output.
+  void compute(bool measure);
+  void move();
+  void advance(bool measure = false) {
+    compute(measure);
+    move();
+  }
+
+  const Params& params() const { return p_; }
+  const State& state() const { return s_; }
+  State& mutable_state() { return s_; }
+  std::int64_t step() const { return s_.step; }
+  double time() const { return static_cast<double>(s_.step) * p_.dt; }
+  Box box() const;  // walls at the current step
+  double gravity(double t) const;
+  const Thermo& thermo() const { return thermo_; }
+  const std::vector<double>& velocity_x() const { return ux_; }
+  const std::vector<double>& velocity_y() const { return uy_; }
+  const std::vector<double>& velocity_z() const { return uz_; }
+  VerletList& verlet() { return verlet_; }
+  const VerletList& verlet() const { return verlet_; }
+
+ private:
+  Params p_;
+  ForceField ff_;
+  Drive drive_;
+  State s_;
+  VerletList verlet_;
+  std::vector<double> ax_, ay_, az_, p_diss_, p_wall_;  // scratch, reused
+  std::vector<double> ux_, uy_, uz_;                    // v^n of a measured step
+  Thermo thermo_;
+};
+
+}  // namespace granvdw

@@ -1,0 +1,24 @@
+#pragma once
+// Exact dynamical state of a run (structure of arrays, SI). Everything a
+// checkpoint must hold to continue bit for bit lives here.
+#include <cstdint>
+#include <vector>
+
+namespace granvdw {
+
+struct State {
+  std::vector<double> x, y, z;       // r^n, x and y wrapped into the box
+  std::vector<double> vx, vy, vz;    // v^{n-1/2}
+  std::vector<double> ax, ay, az;    // F^{n-1}/m, for the predicted dashpot velocity
+  // Per-particle running sums (a fixed summation order whatever the thread
+  // count): energy dissipated by dashpots and work done on it by the walls.
+  std::vector<double> dissipated, wall_work;
+  std::int64_t step = 0;
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n) {
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &dissipated, &wall_work}) v->assign(n, 0.0);
+  }
+};
+
+}  // namespace granvdw
