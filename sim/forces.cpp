@@ -1,9 +1,27 @@
 #include "forces.hpp"
+#include "granvdw/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace granvdw {
+namespace {
+
+// Share of the step interval [t^n - dt/2, t^n + dt/2] spent in contact, for a
+// gap h at t^n changing at rate dh/dt. The dashpot force jumps from 0 to
+// mu v_n where contact starts and ends; charging it for the whole step (or
+// none) whenever the sample happens to fall inside (outside) makes the
+// restitution depend on the contact's phase relative to the time grid at
+// first order in dt (0.6 % at eps = 0.6, dt = 1e-6 s). Weighting the dashpot
+// impulse by this fraction restores second order. The spring is continuous
+// at h = 0 and needs no such care.
+inline double contact_fraction(double h, double rate, double dt) {
+  const double speed = std::fabs(rate) * dt;
+  if (speed == 0) return h < 0 ? 1.0 : 0.0;
+  return std::clamp(0.5 - h / speed, 0.0, 1.0);
+}
+
+}  // namespace
 
 void compute_accelerations(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w,
                            double g, double dt, double* ax, double* ay, double* az, double* p_diss,
@@ -21,10 +39,11 @@ void compute_accelerations(const ForceField& ff, const State& s, const NeighborL
   const double hdt = 0.5 * dt, inv_m = 1 / ff.m, r = 0.5 * ff.d;
   const double rc2 = ff.r_cut * ff.r_cut, d = ff.d, k = ff.k, mu = ff.mu;
   const double hx = 0.5 * w.lx, hy = 0.5 * w.ly;
+  const double near = ff.near;
   const std::uint32_t* off = nl.offset.data();
   const std::uint32_t* idx = nl.index.data();
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
     double fx = 0, fy = 0, fz = 0, diss = 0;
@@ -40,32 +59,34 @@ void compute_accelerations(const ForceField& ff, const State& s, const NeighborL
       const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
       const double h = dist - d;
       double fn = ff.vdw.force(h);  // along n: towards j
-      if (h < 0) {
+      if (h < near) {
         const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
                           (vz[j] + hdt * pz[j] - uzi) * nz;
-        fn += k * h + mu * vn;  // -k delta + mu v_n
-        diss += 0.5 * mu * vn * vn;
+        const double f = contact_fraction(h, vn, dt);
+        if (h < 0) fn += k * h;  // -k delta
+        fn += f * mu * vn;
+        diss += 0.5 * f * mu * vn * vn;
       }
       fx += fn * nx;
       fy += fn * ny;
       fz += fn * nz;
     }
+    // Walls: gap g = distance to the wall minus d/2; the dashpot acts on the
+    // particle's velocity relative to the wall, weighted as for pairs.
     double pw = 0;
-    const double db = r - (z[i] - w.zlo);
-    if (db > 0) {
-      const double rel = w.velocity - uzi;
-      const double f = k * db + ff.mu_wall * rel;
+    const double rel = w.velocity - uzi;
+    const double gb = (z[i] - w.zlo) - r, gt = (w.zhi - z[i]) - r;
+    if (gb < near) {
+      const double f = (gb < 0 ? -k * gb : 0.0) + contact_fraction(gb, rel, dt) * ff.mu_wall * rel;
       fz += f;
       pw += f * w.velocity;
-      diss += ff.mu_wall * rel * rel;
+      diss += contact_fraction(gb, rel, dt) * ff.mu_wall * rel * rel;
     }
-    const double dt_ = r - (w.zhi - z[i]);
-    if (dt_ > 0) {
-      const double rel = w.velocity - uzi;
-      const double f = -k * dt_ + ff.mu_wall * rel;
+    if (gt < near) {
+      const double f = (gt < 0 ? k * gt : 0.0) + contact_fraction(gt, rel, dt) * ff.mu_wall * rel;
       fz += f;
       pw += f * w.velocity;
-      diss += ff.mu_wall * rel * rel;
+      diss += contact_fraction(gt, rel, dt) * ff.mu_wall * rel * rel;
     }
     ax[i] = fx * inv_m;
     ay[i] = fy * inv_m;
@@ -80,7 +101,7 @@ Contacts measure_contacts(const ForceField& ff, const State& s, const NeighborLi
   const double rc2 = ff.r_cut * ff.r_cut, r = 0.5 * ff.d;
   std::vector<double> el(n), vd(n), ov(n);
   std::vector<std::int64_t> pc(n), wc(n), bo(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     double e = 0, v = 0, o = 0;
     std::int64_t c = 0, b = 0, cw = 0;

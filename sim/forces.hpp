@@ -1,6 +1,8 @@
 #pragma once
 // Force kernel: linear spring-dashpot contacts, Hamaker attraction, walls and
 // gravity in one pass over a full neighbour list (physics.md 2.1-2.4).
+#include <algorithm>
+
 #include "granvdw/neighbor_list.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
@@ -9,10 +11,17 @@
 namespace granvdw {
 
 struct ForceField {
-  double d = 0, m = 0, k = 0, mu = 0, mu_wall = 0, r_cut = 0;
+  double d = 0, m = 0, k = 0, mu = 0, mu_wall = 0;
+  // Gaps below which a pair may be in contact for part of the step (see
+  // contact_fraction in forces.cpp): closing speeds up to 0.01 d per step,
+  // 0.7 m/s at the defaults, 70 times the drive velocity. A faster pair
+  // just falls back to plain sampling.
+  double near = 0;
+  double r_cut = 0;  // kernel range: the vdW range, at least d + near
   Vdw vdw;
   explicit ForceField(const Params& p)
-      : d(p.d), m(p.m), k(p.k), mu(p.mu_pair), mu_wall(p.mu_wall), r_cut(p.r_cut), vdw(p) {}
+      : d(p.d), m(p.m), k(p.k), mu(p.mu_pair), mu_wall(p.mu_wall), near(0.01 * p.d),
+        r_cut(std::max(p.r_cut, p.d + near)), vdw(p) {}
   ForceField() = default;
 };
 

@@ -3,12 +3,13 @@
 #include <algorithm>
 
 #include "granvdw/error.hpp"
+#include "granvdw/parallel.hpp"
 
 namespace granvdw {
 
 Simulation::Simulation(const Config& config, State initial)
     : p_(derive(config)), ff_(p_), drive_{p_.amplitude, p_.omega, p_.L}, s_(std::move(initial)),
-      verlet_(p_.r_cut, config.neighbor.skin * p_.d) {
+      verlet_(ff_.r_cut, config.neighbor.skin * p_.d) {
   const std::size_t n = s_.size();
   for (auto* v : {&ax_, &ay_, &az_, &p_diss_, &p_wall_}) v->assign(n, 0.0);
 }
@@ -70,7 +71,7 @@ void Simulation::compute(bool measure) {
 void Simulation::move() {
   const std::size_t n = s_.size();
   const double dt = p_.dt, lx = p_.lx, ly = p_.ly;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     s_.vx[i] += dt * ax_[i];
     s_.vy[i] += dt * ay_[i];

@@ -1,4 +1,5 @@
 #include "verlet_list.hpp"
+#include "granvdw/parallel.hpp"
 
 #include <algorithm>
 
@@ -23,7 +24,7 @@ bool VerletList::update(const State& s, const Box& box) {
   }
   const double limit2 = 0.25 * skin_ * skin_;
   bool moved = false;
-#pragma omp parallel for schedule(static) reduction(|| : moved)
+#pragma omp parallel for schedule(static) reduction(|| : moved) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     double dx = s.x[i] - rx_[i], dy = s.y[i] - ry_[i];
     const double dz = s.z[i] - rz_[i];

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "granvdw/error.hpp"
+#include "granvdw/parallel.hpp"
 
 namespace granvdw {
 namespace {
@@ -99,7 +100,7 @@ void build_neighbor_list(std::span<const double> x, std::span<const double> y,
         if (dx * dx + dy * dy + dz * dz < rc2) emit(j);
       }
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t c = 0;
     visit(i, [&](std::uint32_t) { ++c; });
@@ -108,7 +109,7 @@ void build_neighbor_list(std::span<const double> x, std::span<const double> y,
   out.offset.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
   out.index.resize(out.offset[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t* row = out.index.data() + out.offset[i];
     std::uint32_t k = 0;

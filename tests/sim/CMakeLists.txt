@@ -1,1 +1,2 @@
-
+granvdw_test(test_collision SOURCES collision_test.cpp LIBS granvdw_sim)
+granvdw_test(test_vdw SOURCES vdw_test.cpp LIBS granvdw_sim)

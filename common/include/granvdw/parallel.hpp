@@ -1,0 +1,12 @@
+#pragma once
+#include <cstddef>
+
+namespace granvdw {
+
+// Below this many particles a parallel region costs more than it saves
+// (fork/join is microseconds, far more when cores are oversubscribed), so
+// loops run serially. Results are identical either way: every parallel loop
+// writes per-particle outputs only.
+inline constexpr std::size_t kMinParallel = 2048;
+
+}  // namespace granvdw

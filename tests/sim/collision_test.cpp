@@ -1,0 +1,130 @@
+// Restitution measured from simulated collisions (physics.md 2.1, 2.3, 3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fixtures.hpp"
+
+namespace granvdw {
+namespace {
+
+// `phase` in [0, 1) shifts the moment of first contact within a time step.
+double pair_restitution(double eps, double dt, double phase = 0) {
+  Config c = test::isolated(eps);
+  c.run.dt = dt;
+  const Params p = derive(c);
+  const double v = 0.05;  // m/s, a brisk gas collision
+  Simulation sim(c, test::head_on_pair(p, 0.01 * p.d + phase * v * dt, v));
+  bool touched = false;
+  for (int n = 0; n < 2000000; ++n) {
+    sim.advance();
+    const double r = test::separation(sim.state(), p);
+    if (r < p.d) touched = true;
+    if (touched && r > 1.02 * p.d) break;
+  }
+  EXPECT_TRUE(touched);
+  const State& s = sim.state();
+  return (s.vx[1] - s.vx[0]) / v;  // v_rel after / v_rel before
+}
+
+class PairRestitution : public ::testing::TestWithParam<double> {};
+
+TEST_P(PairRestitution, MatchesTargetWithinHalfPercent) {
+  const double eps = GetParam();
+  const double measured = pair_restitution(eps, 1e-6);
+  std::printf("pair: target %.4f measured %.6f (%.3f %%)\n", eps, measured, 100 * (measured / eps - 1));
+  EXPECT_NEAR(measured / eps, 1.0, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, PairRestitution, ::testing::Values(0.6, 0.9, 0.99));
+
+TEST(PairRestitution, IndependentOfWhereContactFallsInTheStep) {
+  // Charging the dashpot for whole steps would make eps swing by ~0.6 % at
+  // eps = 0.6 as the first contact moves within a step; the contact-fraction
+  // weighting keeps the swing far below that.
+  double lo = 1, hi = 0;
+  for (int k = 0; k < 8; ++k) {
+    const double e = pair_restitution(0.6, 1e-6, k / 8.0);
+    lo = std::min(lo, e);
+    hi = std::max(hi, e);
+  }
+  std::printf("pair eps over 8 contact phases: %.6f .. %.6f\n", lo, hi);
+  EXPECT_LT(hi - lo, 3e-4);
+  EXPECT_NEAR(0.5 * (lo + hi), 0.6, 6e-4);
+}
+
+TEST(PairRestitution, ConvergesWithDt) {
+  // Bias at dt = 4e-6 (31 steps per collision) exceeds the one at 1e-6.
+  const double coarse = std::fabs(pair_restitution(0.6, 4e-6, 0.3) - 0.6);
+  const double fine = std::fabs(pair_restitution(0.6, 1e-6, 0.3) - 0.6);
+  std::printf("pair |eps - 0.6|: dt 4e-6 %.2e, dt 1e-6 %.2e\n", coarse, fine);
+  EXPECT_LT(fine, coarse);
+  EXPECT_LT(fine, 3e-4);
+}
+
+// A particle falling onto the bottom wall; the wall may move. Returns the
+// restitution relative to the wall's velocity at entry and exit.
+double wall_restitution(double eps, double amplitude_d) {
+  Config c = test::isolated(0.9);
+  c.contact.wall_restitution = eps;
+  c.drive.amplitude = amplitude_d;
+  c.system.n_particles = 1;
+  const Params p = derive(c);
+  State s = test::particles(1);
+  s.x = {0.5 * p.lx};
+  s.y = {0.5 * p.ly};
+  s.z = {0.5 * p.d + 1e-9};  // contact starts at t = 0, where the wall is fastest
+  s.vz = {-0.02};
+  Simulation sim(c, s);
+  const Drive drive{p.amplitude, p.omega, p.L};
+  // Velocities are read in free flight, before the dashpot starts to act and
+  // once the gap exceeds 0.02 d; the wall's at entry and exit.
+  const double v_in = s.vz[0];
+  double w_in = 0, w_out = 0;
+  bool touched = false, left = false;
+  for (int n = 0; n < 100000; ++n) {
+    const double t = sim.time();
+    const double gap = sim.state().z[0] - drive.bottom(t) - 0.5 * p.d;
+    if (!touched && gap < 0) {
+      touched = true;
+      w_in = drive.velocity(t);
+    }
+    if (touched && !left && gap > 0) {
+      left = true;
+      w_out = drive.velocity(t);
+    }
+    if (left && gap > 0.02 * p.d) return -(sim.state().vz[0] - w_out) / (v_in - w_in);
+    sim.advance();
+  }
+  ADD_FAILURE() << "particle never left the wall";
+  return 0;
+}
+
+class WallRestitution : public ::testing::TestWithParam<double> {};
+
+TEST_P(WallRestitution, RestingWall) {
+  const double eps = GetParam(), measured = wall_restitution(eps, 0.0);
+  std::printf("resting wall: target %.4f measured %.6f\n", eps, measured);
+  EXPECT_NEAR(measured / eps, 1.0, 0.005);
+}
+
+TEST_P(WallRestitution, MovingWall) {
+  const double eps = GetParam(), measured = wall_restitution(eps, 0.46);
+  std::printf("moving wall (A = 0.46 d, 50 Hz): target %.4f measured %.6f\n", eps, measured);
+  EXPECT_NEAR(measured / eps, 1.0, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Thesis, WallRestitution, ::testing::Values(0.6, 0.9, 0.99));
+
+TEST(WallRestitution, DefaultWallDashpotGivesThesisValue) {
+  // mu_w = mu_pair acting on the full mass: eps_w = 0.928 for eps = 0.9.
+  Config c = test::isolated(0.9);
+  c.system.n_particles = 1;
+  const double eps_w = derive(c).eps_wall;
+  EXPECT_NEAR(eps_w, 0.928, 5e-4);
+  c.contact.wall_restitution = eps_w;
+  EXPECT_NEAR(wall_restitution(eps_w, 0.0), eps_w, 0.005 * eps_w);
+}
+
+}  // namespace
+}  // namespace granvdw
