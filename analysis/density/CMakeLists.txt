@@ -1,1 +1,5 @@
-# sources of the density family: target_sources(granvdw_analysis PRIVATE ...)
+target_sources(granvdw_analysis PRIVATE
+  histogram.cpp
+  profile.cpp
+  rdf.cpp
+)

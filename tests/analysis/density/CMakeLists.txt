@@ -1,1 +1,3 @@
-# tests of the density family: granvdw_test(NAME SOURCES ... LIBS granvdw_analysis)
+granvdw_test(density_histogram_test SOURCES histogram_test.cpp LIBS granvdw_analysis)
+granvdw_test(density_rdf_test SOURCES rdf_test.cpp LIBS granvdw_analysis)
+granvdw_test(density_profile_test SOURCES profile_test.cpp LIBS granvdw_analysis)
