@@ -142,6 +142,7 @@ std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name) {
     std::string buf(len * n, '\0');
     Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt, len);
+    H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop the last character
     H5Aread(a, mt, buf.data());
     for (hssize_t i = 0; i < n; ++i) {
       std::string s = buf.substr(i * len, len);
@@ -195,6 +196,7 @@ std::string read_string_dataset(hid_t loc, const std::string& name, const std::s
   std::string buf(H5Tget_size(ft), '\0');
   Id mt(H5Tcopy(H5T_C_S1));
   H5Tset_size(mt, buf.size());
+  H5Tset_strpad(mt, H5T_STR_NULLPAD);
   H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
   buf.erase(buf.find_last_not_of('\0') + 1);
   return buf;
