@@ -1,1 +1,1 @@
-# sources of the cluster family: target_sources(granvdw_analysis PRIVATE ...)
+target_sources(granvdw_analysis PRIVATE solid_clusters.cpp)

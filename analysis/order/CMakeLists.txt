@@ -1,1 +1,1 @@
-# sources of the order family: target_sources(granvdw_analysis PRIVATE ...)
+target_sources(granvdw_analysis PRIVATE steinhardt.cpp connection.cpp)

@@ -1,1 +1,1 @@
-# tests of the cluster family: granvdw_test(NAME SOURCES ... LIBS granvdw_analysis)
+granvdw_test(solid_clusters_test SOURCES solid_clusters_test.cpp LIBS granvdw_analysis)

@@ -1,1 +1,2 @@
-# tests of the order family: granvdw_test(NAME SOURCES ... LIBS granvdw_analysis)
+granvdw_test(steinhardt_test SOURCES steinhardt_test.cpp LIBS granvdw_analysis)
+granvdw_test(connection_number_test SOURCES connection_test.cpp LIBS granvdw_analysis)
