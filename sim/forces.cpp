@@ -23,10 +23,16 @@ inline double contact_fraction(double h, double rate, double dt) {
 
 }  // namespace
 
-void compute_accelerations(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w,
-                           double g, double dt, double* ax, double* ay, double* az, double* p_diss,
-                           double* p_wall) {
+void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
+  for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
+  pair_force.resize(3 * pairs);
+}
+
+void pair_and_wall_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
+                          double dt, ForceBuffers& out) {
   const std::size_t n = s.size();
+  const NeighborList& pairs = vl.pairs();
+  out.resize(n, pairs.index.size());
   const double* x = s.x.data();
   const double* y = s.y.data();
   const double* z = s.z.data();
@@ -36,12 +42,15 @@ void compute_accelerations(const ForceField& ff, const State& s, const NeighborL
   const double* px = s.ax.data();
   const double* py = s.ay.data();
   const double* pz = s.az.data();
-  const double hdt = 0.5 * dt, inv_m = 1 / ff.m, r = 0.5 * ff.d;
-  const double rc2 = ff.r_cut * ff.r_cut, d = ff.d, k = ff.k, mu = ff.mu;
+  const double hdt = 0.5 * dt, r = 0.5 * ff.d;
+  const double rc2 = ff.r_cut * ff.r_cut, d = ff.d, k = ff.k, mu = ff.mu, near = ff.near;
   const double hx = 0.5 * w.lx, hy = 0.5 * w.ly;
-  const double near = ff.near;
-  const std::uint32_t* off = nl.offset.data();
-  const std::uint32_t* idx = nl.index.data();
+  const std::uint32_t* off = pairs.offset.data();
+  const std::uint32_t* idx = pairs.index.data();
+  double* pf = out.pair_force.data();
+  double* ax = out.ax.data();
+  double* ay = out.ay.data();
+  double* az = out.az.data();
 
 #pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
@@ -54,7 +63,11 @@ void compute_accelerations(const ForceField& ff, const State& s, const NeighborL
       dx -= dx > hx ? w.lx : (dx < -hx ? -w.lx : 0.0);
       dy -= dy > hy ? w.ly : (dy < -hy ? -w.ly : 0.0);
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= rc2) continue;
+      double* f = pf + 3 * static_cast<std::size_t>(q);
+      if (r2 >= rc2) {
+        f[0] = f[1] = f[2] = 0;
+        continue;
+      }
       const double dist = std::sqrt(r2), inv = 1 / dist;
       const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
       const double h = dist - d;
@@ -62,41 +75,57 @@ void compute_accelerations(const ForceField& ff, const State& s, const NeighborL
       if (h < near) {
         const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
                           (vz[j] + hdt * pz[j] - uzi) * nz;
-        const double f = contact_fraction(h, vn, dt);
+        const double frac = contact_fraction(h, vn, dt);
         if (h < 0) fn += k * h;  // -k delta
-        fn += f * mu * vn;
-        diss += 0.5 * f * mu * vn * vn;
+        fn += frac * mu * vn;
+        diss += frac * mu * vn * vn;
       }
-      fx += fn * nx;
-      fy += fn * ny;
-      fz += fn * nz;
+      f[0] = fn * nx;
+      f[1] = fn * ny;
+      f[2] = fn * nz;
+      fx += f[0];
+      fy += f[1];
+      fz += f[2];
     }
-    // Walls: gap g = distance to the wall minus d/2; the dashpot acts on the
+    // Walls: gap = distance to the wall minus d/2; the dashpot acts on the
     // particle's velocity relative to the wall, weighted as for pairs.
     double pw = 0;
     const double rel = w.velocity - uzi;
     const double gb = (z[i] - w.zlo) - r, gt = (w.zhi - z[i]) - r;
     if (gb < near) {
-      const double f = (gb < 0 ? -k * gb : 0.0) + contact_fraction(gb, rel, dt) * ff.mu_wall * rel;
+      const double frac = contact_fraction(gb, rel, dt);
+      const double f = (gb < 0 ? -k * gb : 0.0) + frac * ff.mu_wall * rel;
       fz += f;
       pw += f * w.velocity;
-      diss += contact_fraction(gb, rel, dt) * ff.mu_wall * rel * rel;
+      diss += frac * ff.mu_wall * rel * rel;
     }
     if (gt < near) {
-      const double f = (gt < 0 ? k * gt : 0.0) + contact_fraction(gt, rel, dt) * ff.mu_wall * rel;
+      const double frac = contact_fraction(gt, rel, dt);
+      const double f = (gt < 0 ? k * gt : 0.0) + frac * ff.mu_wall * rel;
       fz += f;
       pw += f * w.velocity;
-      diss += contact_fraction(gt, rel, dt) * ff.mu_wall * rel * rel;
+      diss += frac * ff.mu_wall * rel * rel;
     }
-    ax[i] = fx * inv_m;
-    ay[i] = fy * inv_m;
-    az[i] = fz * inv_m - g;
-    p_diss[i] = diss;
-    p_wall[i] = pw;
+    ax[i] = fx;
+    ay[i] = fy;
+    az[i] = fz;
+    out.p_diss[i] = diss;
+    out.p_wall[i] = pw;
   }
+
 }
 
-Contacts measure_contacts(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w) {
+void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
+                           double g, double dt, ForceBuffers& out) {
+  pair_and_wall_forces(ff, s, vl, w, dt, out);
+  const std::size_t n = s.size();
+  const double inv_m = 1 / ff.m;
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+  for (std::size_t j = 0; j < n; ++j) gather_acceleration(vl, j, inv_m, g, out);
+}
+
+Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {
+  const NeighborList& nl = vl.pairs();
   const std::size_t n = s.size();
   const double rc2 = ff.r_cut * ff.r_cut, r = 0.5 * ff.d;
   std::vector<double> el(n), vd(n), ov(n);
@@ -106,7 +135,6 @@ Contacts measure_contacts(const ForceField& ff, const State& s, const NeighborLi
     double e = 0, v = 0, o = 0;
     std::int64_t c = 0, b = 0, cw = 0;
     for (std::uint32_t j : nl.of(i)) {
-      if (j < i) continue;  // each pair once
       double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i];
       const double dz = s.z[j] - s.z[i];
       Box{w.lx, w.ly, 0, 0}.minimum_image(dx, dy);

@@ -3,10 +3,10 @@
 // gravity in one pass over a full neighbour list (physics.md 2.1-2.4).
 #include <algorithm>
 
-#include "granvdw/neighbor_list.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
 #include "vdw.hpp"
+#include "verlet_list.hpp"
 
 namespace granvdw {
 
@@ -30,12 +30,40 @@ struct Walls {
   double lx, ly;
 };
 
+// Outputs of the force kernel, reused from step to step.
+struct ForceBuffers {
+  std::vector<double> ax, ay, az;  // a^n
+  std::vector<double> p_diss;      // dashpot power, each pair's charged to its first partner
+  std::vector<double> p_wall;      // power the walls deliver
+  std::vector<double> pair_force;  // 3 per pair slot: force on the first partner
+  void resize(std::size_t n, std::size_t pairs);
+};
+
 // Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
-// u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3). Also returns, per particle,
-// the dashpot power (half of each pair's) and the power the walls deliver.
-void compute_accelerations(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w,
-                           double g, double dt, double* ax, double* ay, double* az, double* p_diss,
-                           double* p_wall);
+// u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
+// evaluates each pair once, stores its force, keeps the first partner's sum
+// and adds the walls; pass 2 (gather_acceleration) lets each second partner
+// collect its reactions in slot order. A fused time step runs pass 2
+// together with the move.
+void pair_and_wall_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
+                          double dt, ForceBuffers& out);
+void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
+                           double g, double dt, ForceBuffers& out);
+
+inline void gather_acceleration(const VerletList& vl, std::size_t j, double inv_m, double g, ForceBuffers& out) {
+  const NeighborList& in = vl.incoming();
+  const double* pf = out.pair_force.data();
+  double fx = out.ax[j], fy = out.ay[j], fz = out.az[j];
+  for (std::uint32_t k = in.offset[j]; k < in.offset[j + 1]; ++k) {
+    const double* f = pf + 3 * static_cast<std::size_t>(in.index[k]);
+    fx -= f[0];
+    fy -= f[1];
+    fz -= f[2];
+  }
+  out.ax[j] = fx * inv_m;
+  out.ay[j] = fy * inv_m;
+  out.az[j] = fz * inv_m - g;
+}
 
 // What thermo output reports about the configuration r^n.
 struct Contacts {
@@ -44,6 +72,6 @@ struct Contacts {
   std::int64_t pair_contacts = 0, wall_contacts = 0, bonds = 0;  // bonds: gap < h_cut
   double max_overlap = 0;  // in units of d
 };
-Contacts measure_contacts(const ForceField& ff, const State& s, const NeighborList& nl, const Walls& w);
+Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w);
 
 }  // namespace granvdw

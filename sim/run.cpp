@@ -136,7 +136,12 @@ int run(const RunOptions& opt) {
       break;
     }
     const bool thermo = due(n, o.thermo_every), frame = due(n, o.snapshot_every);
-    sim.compute(thermo || frame);
+    if (!thermo && !frame && n != last) {
+      sim.advance();
+      progress.update(n, sim.time());
+      continue;
+    }
+    if (thermo || frame) sim.compute(true);
     const Thermo& t = sim.thermo();
     if (thermo) out.write_observables(n, t.time, row(t));
     if (frame) {

@@ -34,10 +34,9 @@ class Simulation {
   // velocity_x/y/z() describe step n: the moment to write output.
   void compute(bool measure);
   void move();
-  void advance(bool measure = false) {
-    compute(measure);
-    move();
-  }
+  // compute() and move() in one go; without measuring, the force gather and
+  // the move share one pass over the particles.
+  void advance(bool measure = false);
 
   const Params& params() const { return p_; }
   const State& state() const { return s_; }
@@ -54,13 +53,18 @@ class Simulation {
   const VerletList& verlet() const { return verlet_; }
 
  private:
+  Walls walls_now() const;
+  void update_list(const Walls& w);
+  bool move_particle(std::size_t i);  // true if it left its Verlet-list reach
   Params p_;
   ForceField ff_;
   Drive drive_;
   State s_;
   VerletList verlet_;
-  std::vector<double> ax_, ay_, az_, p_diss_, p_wall_;  // scratch, reused
-  std::vector<double> ux_, uy_, uz_;                    // v^n of a measured step
+  ForceBuffers f_;
+  bool check_list_ = true;  // full displacement check before the next step
+  bool stale_list_ = false;  // move() saw a particle go beyond skin/2
+  std::vector<double> ux_, uy_, uz_;  // v^n of a measured step
   Thermo thermo_;
 };
 

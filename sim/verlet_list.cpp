@@ -1,36 +1,35 @@
 #include "verlet_list.hpp"
-#include "granvdw/parallel.hpp"
 
 #include <algorithm>
 
-namespace granvdw {
+#include "granvdw/parallel.hpp"
 
-void VerletList::build(const State& s, const Box& box) { build_from(s.x, s.y, s.z, box); }
+namespace granvdw {
 
 void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::vector<double> z,
                             const Box& box) {
   rx_ = std::move(x);
   ry_ = std::move(y);
   rz_ = std::move(z);
-  build_neighbor_list(rx_, ry_, rz_, box, r_cut_ + skin_, list_);
+  build_half_neighbor_list(rx_, ry_, rz_, box, r_cut_ + skin_, pairs_);
+  // Counting sort of the pair slots by second partner; slots stay in
+  // ascending order within a row.
+  const std::size_t n = rx_.size();
+  incoming_.offset.assign(n + 1, 0);
+  for (std::uint32_t j : pairs_.index) ++incoming_.offset[j + 1];
+  for (std::size_t j = 0; j < n; ++j) incoming_.offset[j + 1] += incoming_.offset[j];
+  incoming_.index.resize(pairs_.index.size());
+  std::vector<std::uint32_t> fill(incoming_.offset.begin(), incoming_.offset.end() - 1);
+  for (std::uint32_t q = 0; q < pairs_.index.size(); ++q) incoming_.index[fill[pairs_.index[q]]++] = q;
   ++builds_;
 }
 
 bool VerletList::update(const State& s, const Box& box) {
   const std::size_t n = s.size();
-  if (rx_.size() != n) {
-    build(s, box);
-    return true;
-  }
-  const double limit2 = 0.25 * skin_ * skin_;
-  bool moved = false;
+  bool moved = rx_.size() != n;
+  const double limit2 = rebuild_distance2();
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    double dx = s.x[i] - rx_[i], dy = s.y[i] - ry_[i];
-    const double dz = s.z[i] - rz_[i];
-    box.minimum_image(dx, dy);
-    moved = moved || dx * dx + dy * dy + dz * dz > limit2;
-  }
+  for (std::size_t i = 0; i < n; ++i) moved = moved || (i < rx_.size() && displacement2(s, box, i) > limit2);
   if (moved) build(s, box);
   return moved;
 }

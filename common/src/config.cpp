@@ -1,6 +1,7 @@
 #include "granvdw/config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -262,9 +263,10 @@ void validate(const Config& c, const std::string& src) {
              "\"crystal\" or \"file\"");
 
   const Params p = derive(c);
-  need(p.steps_per_collision >= 10, "run.dt",
-       "dt = " + std::to_string(c.run.dt) + " s gives only " + std::to_string(p.steps_per_collision) +
-           " steps per collision (t_c = " + std::to_string(p.t_contact) + " s); at most t_c/10 allowed");
+  char why[160];
+  std::snprintf(why, sizeof why, "dt = %g s gives only %.1f steps per collision (t_c = %.4g s); at most t_c/10 allowed",
+                c.run.dt, p.steps_per_collision, p.t_contact);
+  need(p.steps_per_collision >= 10, "run.dt", why);
 }
 
 std::string to_toml(const Config& c) {

@@ -63,10 +63,9 @@ double unit_scale(const std::string& unit, const std::string& where) {
 H5mdReader::H5mdReader(const std::string& path, const std::string& group) : path_(path), group_(group) {
   h5::silence_errors();
   if (H5Fis_hdf5(path.c_str()) <= 0) fail(path, "not an HDF5 file (or missing)");
-  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
-  // SWMR read lets us open a trajectory that is still being written.
-  file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl));
-  if (!file_.valid()) file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  // Files of other writers may be in SWMR mode (or left flagged by a crash).
+  if (!file_.valid()) file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT));
   if (!file_.valid()) fail(path, "cannot open HDF5 file");
   if (!h5::exists(file_, "h5md")) warnings_.push_back(path + ": no /h5md group; reading it anyway");
 

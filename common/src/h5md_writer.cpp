@@ -120,9 +120,11 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   H5mdWriter w;
   w.path_ = path;
   w.layout_ = layout;
-  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // needed for SWMR
-  w.file_ = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
+  // Default (earliest) file format on purpose: newer superblocks mark a file
+  // "open for writing" until it is closed, and a killed run could then not be
+  // opened by plain readers without h5clear. Flushing after every frame keeps
+  // the file consistent instead.
+  w.file_ = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
   if (!w.file_.valid()) fail(path, "cannot create HDF5 file");
 
   Id h5md = h5::create_group(w.file_, "h5md");
@@ -155,7 +157,7 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   }
   create_element(obs, "wall_position", H5T_IEEE_F64LE, {2}, "m", 256, false);
   write_parameters(w.file_, layout.config_toml);
-  w.start_swmr();
+  w.flush();
   return w;
 }
 
@@ -164,9 +166,7 @@ H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout,
   H5mdWriter w;
   w.path_ = path;
   w.layout_ = layout;
-  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
-  w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl));
+  w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
   if (!w.file_.valid()) fail(path, "cannot open trajectory for resuming");
   Id all = h5::open_group(w.file_, "particles/all", path);
   truncate_element(all, "position", last_step);
@@ -174,12 +174,8 @@ H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout,
   Id obs = h5::open_group(w.file_, "observables", path);
   for (const auto& s : layout.observables) truncate_element(obs, s.name, last_step);
   truncate_element(obs, "wall_position", last_step);
-  w.start_swmr();
+  w.flush();
   return w;
-}
-
-void H5mdWriter::start_swmr() {
-  if (H5Fstart_swmr_write(file_) < 0) fail(path_, "cannot enter SWMR write mode");
 }
 
 void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, const double* y,

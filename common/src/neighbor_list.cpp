@@ -78,9 +78,10 @@ int CellGrid::neighbor_cells(std::size_t c, std::size_t out[27]) const {
   return k;
 }
 
-void build_neighbor_list(std::span<const double> x, std::span<const double> y,
-                         std::span<const double> z, const Box& box, double cutoff,
-                         NeighborList& out) {
+namespace {
+
+void build_list(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                const Box& box, double cutoff, bool half, NeighborList& out) {
   const std::size_t n = x.size();
   CellGrid grid;
   grid.build(x, y, z, box, cutoff);
@@ -93,7 +94,7 @@ void build_neighbor_list(std::span<const double> x, std::span<const double> y,
     const int nc = grid.neighbor_cells(grid.cell_of(i), cells);
     for (int k = 0; k < nc; ++k)
       for (std::uint32_t j : grid.particles(cells[k])) {
-        if (j == i) continue;
+        if (j == i || (half && j < i)) continue;
         double dx = x[j] - x[i], dy = y[j] - y[i];
         const double dz = z[j] - z[i];
         box.minimum_image(dx, dy);
@@ -116,6 +117,20 @@ void build_neighbor_list(std::span<const double> x, std::span<const double> y,
     visit(i, [&](std::uint32_t j) { row[k++] = j; });
     std::sort(row, row + k);
   }
+}
+
+}  // namespace
+
+void build_neighbor_list(std::span<const double> x, std::span<const double> y,
+                         std::span<const double> z, const Box& box, double cutoff,
+                         NeighborList& out) {
+  build_list(x, y, z, box, cutoff, false, out);
+}
+
+void build_half_neighbor_list(std::span<const double> x, std::span<const double> y,
+                              std::span<const double> z, const Box& box, double cutoff,
+                              NeighborList& out) {
+  build_list(x, y, z, box, cutoff, true, out);
 }
 
 }  // namespace granvdw

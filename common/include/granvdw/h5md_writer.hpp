@@ -1,7 +1,7 @@
 #pragma once
 // Writes one run as an H5MD 1.1 file: /h5md, /particles/all/{box,position,
-// velocity}, /observables/* time series and /parameters. The file is in SWMR
-// mode and flushed after every frame, so a killed run stays readable.
+// velocity}, /observables/* time series and /parameters. The file is flushed
+// after every frame, so a killed run stays readable by any HDF5 reader.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,7 +40,6 @@ class H5mdWriter {
 
  private:
   H5mdWriter() = default;
-  void start_swmr();
   std::string path_;
   H5mdLayout layout_;
   h5::Id file_;

@@ -53,5 +53,9 @@ class CellGrid {
 void build_neighbor_list(std::span<const double> x, std::span<const double> y,
                          std::span<const double> z, const Box& box, double cutoff,
                          NeighborList& out);
+// The same pairs, each once: row i holds only neighbours j > i.
+void build_half_neighbor_list(std::span<const double> x, std::span<const double> y,
+                              std::span<const double> z, const Box& box, double cutoff,
+                              NeighborList& out);
 
 }  // namespace granvdw
