@@ -16,9 +16,9 @@ namespace {
 // impulse by this fraction restores second order. The spring is continuous
 // at h = 0 and needs no such care.
 inline double contact_fraction(double h, double rate, double dt) {
-  const double speed = std::fabs(rate) * dt;
-  if (speed == 0) return h < 0 ? 1.0 : 0.0;
-  return std::clamp(0.5 - h / speed, 0.0, 1.0);
+  const double travel = std::fabs(rate) * dt;  // gap change over the step
+  if (2 * std::fabs(h) >= travel) return h < 0 ? 1.0 : 0.0;  // no boundary within the step
+  return 0.5 - h / travel;
 }
 
 }  // namespace

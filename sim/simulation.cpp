@@ -7,6 +7,54 @@
 
 namespace granvdw {
 
+namespace {
+
+// v^{n+1/2} = v^{n-1/2} + dt a^n, r^{n+1} = r^n + dt v^{n+1/2}, wrapped in x, y;
+// returns whether the particle left its Verlet-list reach. Raw pointers taken
+// once per step: through the vectors the compiler would reload every data
+// pointer after each store.
+class Mover {
+ public:
+  Mover(State& s, const ForceBuffers& f, const VerletList& vl, double dt, double lx, double ly)
+      : x_(s.x.data()), y_(s.y.data()), z_(s.z.data()), vx_(s.vx.data()), vy_(s.vy.data()),
+        vz_(s.vz.data()), px_(s.ax.data()), py_(s.ay.data()), pz_(s.az.data()), diss_(s.dissipated.data()),
+        work_(s.wall_work.data()), ax_(f.ax.data()), ay_(f.ay.data()), az_(f.az.data()),
+        pd_(f.p_diss.data()), pw_(f.p_wall.data()), rx_(vl.ref_x().data()), ry_(vl.ref_y().data()),
+        rz_(vl.ref_z().data()), dt_(dt), lx_(lx), ly_(ly), limit2_(vl.rebuild_distance2()) {}
+
+  bool operator()(std::size_t i) const {
+    const double ax = ax_[i], ay = ay_[i], az = az_[i];
+    const double vx = vx_[i] + dt_ * ax, vy = vy_[i] + dt_ * ay, vz = vz_[i] + dt_ * az;
+    double x = x_[i] + dt_ * vx, y = y_[i] + dt_ * vy;
+    const double z = z_[i] + dt_ * vz;
+    x += x < 0 ? lx_ : (x >= lx_ ? -lx_ : 0.0);
+    y += y < 0 ? ly_ : (y >= ly_ ? -ly_ : 0.0);
+    x_[i] = x;
+    y_[i] = y;
+    z_[i] = z;
+    vx_[i] = vx;
+    vy_[i] = vy;
+    vz_[i] = vz;
+    px_[i] = ax;
+    py_[i] = ay;
+    pz_[i] = az;
+    diss_[i] += dt_ * pd_[i];
+    work_[i] += dt_ * pw_[i];
+    double dx = x - rx_[i], dy = y - ry_[i];
+    const double dz = z - rz_[i];
+    Box{lx_, ly_, 0, 0}.minimum_image(dx, dy);
+    return dx * dx + dy * dy + dz * dz > limit2_;
+  }
+
+ private:
+  double *__restrict x_, *__restrict y_, *__restrict z_, *__restrict vx_, *__restrict vy_, *__restrict vz_;
+  double *__restrict px_, *__restrict py_, *__restrict pz_, *__restrict diss_, *__restrict work_;
+  const double *ax_, *ay_, *az_, *pd_, *pw_, *rx_, *ry_, *rz_;
+  double dt_, lx_, ly_, limit2_;
+};
+
+}  // namespace
+
 Simulation::Simulation(const Config& config, State initial)
     : p_(derive(config)), ff_(p_), drive_{p_.amplitude, p_.omega, p_.L}, s_(std::move(initial)),
       verlet_(ff_.r_cut, config.neighbor.skin * p_.d) {
@@ -49,11 +97,12 @@ void Simulation::advance(bool measure) {
   pair_and_wall_forces(ff_, s_, verlet_, w, p_.dt, f_);
   const std::size_t n = s_.size();
   const double inv_m = 1 / p_.m, g = gravity(time());
+  const Mover mover(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
   bool stale = false;
 #pragma omp parallel for schedule(static) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     gather_acceleration(verlet_, i, inv_m, g, f_);
-    stale = move_particle(i) || stale;
+    stale = mover(i) || stale;
   }
   stale_list_ = stale;
   ++s_.step;
@@ -101,30 +150,12 @@ void Simulation::compute(bool measure) {
   }
 }
 
-bool Simulation::move_particle(std::size_t i) {
-  const double dt = p_.dt, lx = p_.lx, ly = p_.ly;
-  s_.vx[i] += dt * f_.ax[i];
-  s_.vy[i] += dt * f_.ay[i];
-  s_.vz[i] += dt * f_.az[i];
-  double x = s_.x[i] + dt * s_.vx[i], y = s_.y[i] + dt * s_.vy[i];
-  x += x < 0 ? lx : (x >= lx ? -lx : 0.0);
-  y += y < 0 ? ly : (y >= ly ? -ly : 0.0);
-  s_.x[i] = x;
-  s_.y[i] = y;
-  s_.z[i] += dt * s_.vz[i];
-  s_.ax[i] = f_.ax[i];
-  s_.ay[i] = f_.ay[i];
-  s_.az[i] = f_.az[i];
-  s_.dissipated[i] += dt * f_.p_diss[i];
-  s_.wall_work[i] += dt * f_.p_wall[i];
-  return verlet_.displacement2(s_, Box{lx, ly, 0, 0}, i) > verlet_.rebuild_distance2();
-}
-
 void Simulation::move() {
   const std::size_t n = s_.size();
+  const Mover mover(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
   bool stale = false;
 #pragma omp parallel for schedule(static) reduction(|| : stale) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) stale = move_particle(i) || stale;
+  for (std::size_t i = 0; i < n; ++i) stale = mover(i) || stale;
   stale_list_ = stale;
   ++s_.step;
 }

@@ -55,7 +55,6 @@ class Simulation {
  private:
   Walls walls_now() const;
   void update_list(const Walls& w);
-  bool move_particle(std::size_t i);  // true if it left its Verlet-list reach
   Params p_;
   ForceField ff_;
   Drive drive_;

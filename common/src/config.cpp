@@ -125,6 +125,8 @@ void apply_table(Config& c, const toml::table& root, const std::string& source) 
     const std::string sec(section.str());
     const toml::table* t = node.as_table();
     if (!t) fail(source + ": " + sec, "expected a [" + sec + "] table of keys");
+    if (sec == "system" && t->contains("filling_fraction") && t->contains("n_particles"))
+      fail(source + ": system", "give filling_fraction or n_particles, not both");
     for (auto&& [key, value] : *t) {
       const std::string name = sec + "." + std::string(key.str());
       auto it = setters().find(name);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
@@ -87,35 +88,40 @@ void build_list(std::span<const double> x, std::span<const double> y, std::span<
   grid.build(x, y, z, box, cutoff);
   const double rc2 = cutoff * cutoff;
 
-  // Two passes (count, then fill) keep the build parallel and deterministic.
+  // One pass: each thread collects the rows of a contiguous block of
+  // particles, then copies them into place; rows do not depend on the split.
   std::vector<std::uint32_t> count(n, 0);
-  auto visit = [&](std::size_t i, auto&& emit) {
-    std::size_t cells[27];
-    const int nc = grid.neighbor_cells(grid.cell_of(i), cells);
-    for (int k = 0; k < nc; ++k)
-      for (std::uint32_t j : grid.particles(cells[k])) {
-        if (j == i || (half && j < i)) continue;
-        double dx = x[j] - x[i], dy = y[j] - y[i];
-        const double dz = z[j] - z[i];
-        box.minimum_image(dx, dy);
-        if (dx * dx + dy * dy + dz * dz < rc2) emit(j);
-      }
-  };
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t c = 0;
-    visit(i, [&](std::uint32_t) { ++c; });
-    count[i] = c;
-  }
   out.offset.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
-  out.index.resize(out.offset[n]);
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* row = out.index.data() + out.offset[i];
-    std::uint32_t k = 0;
-    visit(i, [&](std::uint32_t j) { row[k++] = j; });
-    std::sort(row, row + k);
+#pragma omp parallel if (n >= kMinParallel)
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
+    std::vector<std::uint32_t> rows;
+    rows.reserve(16 * (last - first));
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t row_start = rows.size();
+      std::size_t cells[27];
+      const int nc = grid.neighbor_cells(grid.cell_of(i), cells);
+      const double xi = x[i], yi = y[i], zi = z[i];
+      for (int k = 0; k < nc; ++k)
+        for (std::uint32_t j : grid.particles(cells[k])) {
+          if (j == i || (half && j < i)) continue;
+          double dx = x[j] - xi, dy = y[j] - yi;
+          const double dz = z[j] - zi;
+          box.minimum_image(dx, dy);
+          if (dx * dx + dy * dy + dz * dz < rc2) rows.push_back(j);
+        }
+      std::sort(rows.begin() + static_cast<std::ptrdiff_t>(row_start), rows.end());
+      count[i] = static_cast<std::uint32_t>(rows.size() - row_start);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
+      out.index.resize(out.offset[n]);
+    }
+    std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[first]);
   }
 }
 
