@@ -131,28 +131,29 @@ void place_random(State& s, std::size_t first, std::size_t n, double x0, double 
 }
 
 double place_crystal(State& s, std::size_t count, Lattice lattice, const Params& p) {
-  // Triangular layers parallel to the walls; rows along y must be even in
-  // number and fit the periodic ly, so the row spacing is stretched slightly.
+  // Triangular layers parallel to the walls with their rows along the
+  // periodic y: a spacing a = ly / round-down(ly / d) fits y exactly and
+  // equals d in the thesis box; rows follow along x at a sqrt(3)/2, layers at
+  // a sqrt(2/3). B and C layers sit over the centroids of layer A's two kinds
+  // of triangles, offset (1/3, 1/2) and (2/3, 0) in (row, site) units.
   const double d = p.d;
-  int rows = static_cast<int>(p.ly / (d * std::sqrt(3.0) / 2));
-  rows -= rows % 2;
-  if (rows < 2) fail("box.ly", "too small for a crystal layer");
-  const double dy = p.ly / rows, dx = d * 1.0000001;
-  const double dz = d * std::sqrt(2.0 / 3.0);
+  const int sites = static_cast<int>(p.ly / d);
+  if (sites < 3) fail("box.ly", "too small for a crystal layer");
+  const double a = p.ly / sites;  // >= d
+  const double row = a * std::sqrt(3.0) / 2, dz = a * std::sqrt(2.0 / 3.0);
   const int layers = static_cast<int>((p.L - d) / dz) + 1;
   const double z0 = 0.5 * d + 0.5 * ((p.L - d) - (layers - 1) * dz);  // centred between the walls
   std::size_t placed = 0;
   double xmax = 0;
-  for (int col = 0; placed < count; ++col) {
+  for (int r = 0; placed < count; ++r) {
     for (int layer = 0; layer < layers && placed < count; ++layer) {
-      // ABC (fcc) or AB (hcp) stacking: shift each layer by a third of a cell.
       const int shift = lattice == Lattice::fcc ? layer % 3 : layer % 2;
-      for (int row = 0; row < rows && placed < count; ++row) {
-        const double x = (col + 0.5 * (row % 2) + shift / 3.0) * dx;
-        const double y = (row + shift / 3.0) * dy;
-        if (x + 0.5 * d > p.lx - 0.5 * d) fail("init.crystal_fraction", "crystal does not fit in the box");
+      const double ox = shift / 3.0, oy = shift == 1 ? 0.5 : 0.0;
+      for (int site = 0; site < sites && placed < count; ++site) {
+        const double x = (r + ox) * row + 0.5 * d;
+        if (x > p.lx - d) fail("init.crystal_fraction", "crystal does not fit in the box");
         s.x[placed] = x;
-        s.y[placed] = Box::wrap(y, p.ly);
+        s.y[placed] = Box::wrap((site + 0.5 * (r % 2) + oy) * a, p.ly);
         s.z[placed] = z0 + layer * dz;
         xmax = std::max(xmax, x);
         ++placed;
