@@ -52,7 +52,7 @@ void pair_and_wall_forces(const ForceField& ff, const State& s, const VerletList
   double* ay = out.ay.data();
   double* az = out.az.data();
 
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+#pragma omp parallel for schedule(static, kChunk) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
     double fx = 0, fy = 0, fz = 0, diss = 0;
@@ -120,7 +120,7 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
   pair_and_wall_forces(ff, s, vl, w, dt, out);
   const std::size_t n = s.size();
   const double inv_m = 1 / ff.m;
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+#pragma omp parallel for schedule(static, kChunk) if (n >= kMinParallel)
   for (std::size_t j = 0; j < n; ++j) gather_acceleration(vl, j, inv_m, g, out);
 }
 
@@ -130,7 +130,7 @@ Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList
   const double rc2 = ff.r_cut * ff.r_cut, r = 0.5 * ff.d;
   std::vector<double> el(n), vd(n), ov(n);
   std::vector<std::int64_t> pc(n), wc(n), bo(n);
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+#pragma omp parallel for schedule(static, kChunk) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     double e = 0, v = 0, o = 0;
     std::int64_t c = 0, b = 0, cw = 0;

@@ -99,7 +99,7 @@ void Simulation::advance(bool measure) {
   const double inv_m = 1 / p_.m, g = gravity(time());
   const Mover mover(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
   bool stale = false;
-#pragma omp parallel for schedule(static) reduction(|| : stale) if (n >= kMinParallel)
+#pragma omp parallel for schedule(static, kChunk) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) {
     gather_acceleration(verlet_, i, inv_m, g, f_);
     stale = mover(i) || stale;
@@ -154,7 +154,7 @@ void Simulation::move() {
   const std::size_t n = s_.size();
   const Mover mover(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
   bool stale = false;
-#pragma omp parallel for schedule(static) reduction(|| : stale) if (n >= kMinParallel)
+#pragma omp parallel for schedule(static, kChunk) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) stale = mover(i) || stale;
   stale_list_ = stale;
   ++s_.step;
