@@ -1,1 +1,1 @@
-# tests of the voronoi family: granvdw_test(NAME SOURCES ... LIBS granvdw_analysis)
+granvdw_test(voronoi_test SOURCES voronoi_test.cpp LIBS granvdw_analysis)
