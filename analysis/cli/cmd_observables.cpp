@@ -1,0 +1,65 @@
+// granvdw-analyze observables: per-frame series and distributions averaged
+// over the selected frames, to HDF5 (and CSV tables, and a JSON summary).
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "observables_output.hpp"
+#include "options.hpp"
+#include "trajectory_input.hpp"
+#include "trajectory_observables.hpp"
+
+namespace granvdw {
+namespace {
+
+struct ObservablesOptions {
+  InputOptions input;
+  ObservableSettings settings;
+  std::string output, csv_dir;
+  bool json = false;
+};
+
+void run_observables(const ObservablesOptions& o) {
+  const TrajectoryInput input(o.input);
+  std::optional<TrajectoryObservables> obs;
+  input.analyse([&](std::size_t index, const Frame& frame, const FrameAnalysis& analysis) {
+    if (!obs) obs.emplace(o.settings, frame);
+    obs->add(index, frame, analysis);
+  });
+  write_observables_hdf5(o.output, input, *obs);
+  if (!o.csv_dir.empty()) write_observables_csv(o.csv_dir, *obs);
+  if (o.json) std::fputs(observables_json(input, *obs).c_str(), stdout);
+}
+
+}  // namespace
+
+void add_observables_command(CLI::App& app) {
+  auto o = std::make_shared<ObservablesOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("observables",
+                         "per-frame series, distributions of phi_loc, q6, Z, xi, g(r) and density profiles "
+                         "over the selected frames (HDF5; CSV and JSON on request)");
+  add_input_options(*cmd, o->input);
+  cmd->add_option("-o,--output", o->output, "HDF5 file to write")->required();
+  cmd->add_option("--csv", o->csv_dir, "also write plain CSV tables into this directory");
+  cmd->add_flag("--json", o->json, "print a JSON summary on stdout");
+  ObservableSettings& s = o->settings;
+  cmd->add_option("--bins", s.bins, "bins of the phi_loc and q6 distributions over [0, 1)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rdf-max", s.rdf_max, "g(r) range in diameters (clipped to fit the box)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rdf-bins", s.rdf_bins, "g(r) bins")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--x-bin", s.x_bin, "x profile bin width in diameters")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--z-bin", s.z_bin, "z profile bin width in diameters")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->callback([o] { run_observables(*o); });
+}
+
+}  // namespace granvdw

@@ -1,0 +1,31 @@
+// granvdw-analyze: the observables of physics.md section 5 from any H5MD
+// trajectory (docs/analysis.md).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "commands.hpp"
+#include "granvdw/error.hpp"
+#include "granvdw/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"granvdw-analyze: structure and phase observables of a granular trajectory (H5MD)"};
+  app.set_version_flag("--version", std::string("granvdw-analyze ") + granvdw::kVersion);
+  app.require_subcommand(1);
+  granvdw::add_particles_command(app);
+  granvdw::add_observables_command(app);
+  granvdw::add_xyz_command(app);
+  granvdw::add_classify_command(app);
+  granvdw::add_table_command(app);
+  granvdw::add_predict_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+granvdw_test(analyze_cli_test
+  SOURCES frame_selection_test.cpp io_test.cpp pipeline_test.cpp trajectory_observables_test.cpp
+  LIBS granvdw_analyze_cli)
+
+# End to end: granvdw-analyze on files written by granvdw-sim and by h5py
+# (Debian's python3, as in tests/cli).
+add_test(NAME analyze_cli_end_to_end
+         COMMAND ${PYTHON3_DEBIAN} -m unittest -v test_analyze
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(analyze_cli_end_to_end PROPERTIES ENVIRONMENT
+  "GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;\
+GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
