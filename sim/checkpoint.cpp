@@ -32,6 +32,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     if (!f.valid()) fail(tmp, "cannot create checkpoint file");
     const hsize_t n = c.state.size();
     for (const auto& fld : kFields) h5::write_array(f, fld.name, c.state.*fld.member, {n});
+    h5::write_array(f, "id", c.state.id);
     h5::write_array(f, "ref_x", c.ref_x, {c.ref_x.size()});
     h5::write_array(f, "ref_y", c.ref_y, {c.ref_y.size()});
     h5::write_array(f, "ref_z", c.ref_z, {c.ref_z.size()});
@@ -53,6 +54,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (!f.valid()) fail(path, "cannot open checkpoint");
   Checkpoint c;
   for (const auto& fld : kFields) c.state.*fld.member = h5::read_array(f, fld.name, path);
+  c.state.id = h5::read_array_u32(f, "id", path);
   c.ref_x = h5::read_array(f, "ref_x", path);
   c.ref_y = h5::read_array(f, "ref_y", path);
   c.ref_z = h5::read_array(f, "ref_z", path);
@@ -63,6 +65,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   const std::size_t n = c.state.x.size();
   for (const auto& fld : kFields)
     if ((c.state.*fld.member).size() != n) fail(path, std::string("dataset ") + fld.name + " has the wrong length");
+  if (c.state.id.size() != n) fail(path, "dataset id has the wrong length");
   return c;
 }
 

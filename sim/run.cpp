@@ -145,9 +145,9 @@ int run(const RunOptions& opt) {
     const Thermo& t = sim.thermo();
     if (thermo) out.write_observables(n, t.time, row(t));
     if (frame) {
-      const State& s = sim.state();
-      out.write_frame(n, t.time, s.x.data(), s.y.data(), s.z.data(), sim.velocity_x().data(),
-                      sim.velocity_y().data(), sim.velocity_z().data(), t.zlo, t.zhi);
+      const auto f = sim.frame_by_id();
+      out.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(),
+                      t.zlo, t.zhi);
     }
     if (n == last) {
       write_checkpoint(ckpt_path, snapshot(sim, config_toml, rng_state));

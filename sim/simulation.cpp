@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "granvdw/error.hpp"
+#include "granvdw/neighbor_list.hpp"
 #include "granvdw/parallel.hpp"
 
 namespace granvdw {
@@ -10,14 +11,15 @@ namespace granvdw {
 namespace {
 
 // v^{n+1/2} = v^{n-1/2} + dt a^n, r^{n+1} = r^n + dt v^{n+1/2}, wrapped in x, y;
-// returns whether the particle left its Verlet-list reach. Raw pointers taken
+// returns whether the particle left its Verlet-list reach. (a^n becomes the
+// state's a^{n-1} by a buffer swap after the loop, not a copy.) Raw pointers taken
 // once per step: through the vectors the compiler would reload every data
 // pointer after each store.
 class Mover {
  public:
   Mover(State& s, const ForceBuffers& f, const VerletList& vl, double dt, double lx, double ly)
       : x_(s.x.data()), y_(s.y.data()), z_(s.z.data()), vx_(s.vx.data()), vy_(s.vy.data()),
-        vz_(s.vz.data()), px_(s.ax.data()), py_(s.ay.data()), pz_(s.az.data()), diss_(s.dissipated.data()),
+        vz_(s.vz.data()), diss_(s.dissipated.data()),
         work_(s.wall_work.data()), ax_(f.ax.data()), ay_(f.ay.data()), az_(f.az.data()),
         pd_(f.p_diss.data()), pw_(f.p_wall.data()), rx_(vl.ref_x().data()), ry_(vl.ref_y().data()),
         rz_(vl.ref_z().data()), dt_(dt), lx_(lx), ly_(ly), limit2_(vl.rebuild_distance2()) {}
@@ -35,9 +37,6 @@ class Mover {
     vx_[i] = vx;
     vy_[i] = vy;
     vz_[i] = vz;
-    px_[i] = ax;
-    py_[i] = ay;
-    pz_[i] = az;
     diss_[i] += dt_ * pd_[i];
     work_[i] += dt_ * pw_[i];
     double dx = x - rx_[i], dy = y - ry_[i];
@@ -48,7 +47,7 @@ class Mover {
 
  private:
   double *__restrict x_, *__restrict y_, *__restrict z_, *__restrict vx_, *__restrict vy_, *__restrict vz_;
-  double *__restrict px_, *__restrict py_, *__restrict pz_, *__restrict diss_, *__restrict work_;
+  double *__restrict diss_, *__restrict work_;
   const double *ax_, *ay_, *az_, *pd_, *pw_, *rx_, *ry_, *rz_;
   double dt_, lx_, ly_, limit2_;
 };
@@ -77,13 +76,53 @@ Walls Simulation::walls_now() const {
 
 void Simulation::update_list(const Walls& w) {
   const Box b{p_.lx, p_.ly, w.zlo, w.zhi};
-  if (check_list_) {
-    verlet_.update(s_, b);
-    check_list_ = false;
-  } else if (stale_list_) {
-    verlet_.build(s_, b);
+  const bool rebuild = check_list_ ? verlet_.needs_rebuild(s_, b) : stale_list_;
+  check_list_ = stale_list_ = false;
+  if (!rebuild) return;
+  sort_by_cell(b);
+  verlet_.build(s_, b);
+}
+
+// Neighbours in space become neighbours in memory: the pair loop's reads of
+// partners and the gather of reactions then stay in cache.
+void Simulation::sort_by_cell(const Box& b) {
+  CellGrid grid;
+  grid.build(s_.x, s_.y, s_.z, b, ff_.r_cut);
+  const std::size_t n = s_.size();
+  std::vector<std::uint32_t> order;
+  order.reserve(n);
+  const std::size_t cells = static_cast<std::size_t>(grid.nx()) * grid.ny() * grid.nz();
+  for (std::size_t c = 0; c < cells; ++c)
+    for (std::uint32_t i : grid.particles(c)) order.push_back(i);
+  std::vector<double> tmp(n);
+  for (auto* field : s_.fields()) {
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = (*field)[order[k]];
+    field->swap(tmp);
   }
-  stale_list_ = false;
+  std::vector<std::uint32_t> id(n);
+  for (std::size_t k = 0; k < n; ++k) id[k] = s_.id[order[k]];
+  s_.id.swap(id);
+}
+
+State Simulation::state_by_id() const {
+  State out = s_;
+  const auto dst = out.fields();
+  const auto src = s_.fields();
+  for (std::size_t f = 0; f < dst.size(); ++f)
+    for (std::size_t k = 0; k < s_.size(); ++k) (*dst[f])[s_.id[k]] = (*src[f])[k];
+  for (std::size_t k = 0; k < s_.size(); ++k) out.id[k] = static_cast<std::uint32_t>(k);
+  return out;
+}
+
+std::array<std::vector<double>, 6> Simulation::frame_by_id() const {
+  const std::size_t n = s_.size();
+  std::array<std::vector<double>, 6> out;
+  const std::array<const std::vector<double>*, 6> src{&s_.x, &s_.y, &s_.z, &ux_, &uy_, &uz_};
+  for (std::size_t f = 0; f < 6; ++f) {
+    out[f].resize(n);
+    for (std::size_t k = 0; k < n; ++k) out[f][s_.id[k]] = (*src[f])[k];
+  }
+  return out;
 }
 
 void Simulation::advance(bool measure) {
@@ -104,8 +143,7 @@ void Simulation::advance(bool measure) {
     gather_acceleration(verlet_, i, inv_m, g, f_);
     stale = mover(i) || stale;
   }
-  stale_list_ = stale;
-  ++s_.step;
+  finish_step(stale);
 }
 
 void Simulation::compute(bool measure) {
@@ -156,6 +194,13 @@ void Simulation::move() {
   bool stale = false;
 #pragma omp parallel for schedule(static, kChunk) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i) stale = mover(i) || stale;
+  finish_step(stale);
+}
+
+void Simulation::finish_step(bool stale) {
+  s_.ax.swap(f_.ax);
+  s_.ay.swap(f_.ay);
+  s_.az.swap(f_.az);
   stale_list_ = stale;
   ++s_.step;
 }

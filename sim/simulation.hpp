@@ -2,6 +2,7 @@
 // One run's dynamics: leapfrog form of position Verlet with the predicted
 // full-step velocity in the dashpots (physics.md 3), the vibrating walls and
 // the Verlet list. Output and bookkeeping live elsewhere (run.hpp).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -31,7 +32,7 @@ class Simulation {
 
   // One step n -> n+1 is compute() then move(). Between the two, state()
   // still holds r^n and, if compute was asked to measure, thermo() and
-  // velocity_x/y/z() describe step n: the moment to write output.
+  // frame_by_id() describe step n: the moment to write output.
   void compute(bool measure);
   void move();
   // compute() and move() in one go; without measuring, the force gather and
@@ -39,22 +40,24 @@ class Simulation {
   void advance(bool measure = false);
 
   const Params& params() const { return p_; }
+  // Internal (cell) order; state_by_id() gives particles in original order.
   const State& state() const { return s_; }
-  State& mutable_state() { return s_; }
+  State state_by_id() const;
+  // Positions r^n and velocities v^n of a measured step, in id order.
+  std::array<std::vector<double>, 6> frame_by_id() const;
   std::int64_t step() const { return s_.step; }
   double time() const { return static_cast<double>(s_.step) * p_.dt; }
   Box box() const;  // walls at the current step
   double gravity(double t) const;
   const Thermo& thermo() const { return thermo_; }
-  const std::vector<double>& velocity_x() const { return ux_; }
-  const std::vector<double>& velocity_y() const { return uy_; }
-  const std::vector<double>& velocity_z() const { return uz_; }
   VerletList& verlet() { return verlet_; }
   const VerletList& verlet() const { return verlet_; }
 
  private:
   Walls walls_now() const;
   void update_list(const Walls& w);
+  void sort_by_cell(const Box& b);
+  void finish_step(bool stale);
   Params p_;
   ForceField ff_;
   Drive drive_;

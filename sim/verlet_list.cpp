@@ -24,13 +24,13 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   ++builds_;
 }
 
-bool VerletList::update(const State& s, const Box& box) {
+bool VerletList::needs_rebuild(const State& s, const Box& box) const {
   const std::size_t n = s.size();
-  bool moved = rx_.size() != n;
+  if (rx_.size() != n) return true;
   const double limit2 = rebuild_distance2();
+  bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) moved = moved || (i < rx_.size() && displacement2(s, box, i) > limit2);
-  if (moved) build(s, box);
+  for (std::size_t i = 0; i < n; ++i) moved = moved || displacement2(s, box, i) > limit2;
   return moved;
 }
 

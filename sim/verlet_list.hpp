@@ -16,8 +16,8 @@ class VerletList {
  public:
   VerletList(double r_cut, double skin) : r_cut_(r_cut), skin_(skin) {}
 
-  // Rebuilds if needed (no list yet, or a particle moved too far); true if it did.
-  bool update(const State& s, const Box& box);
+  // No list yet, or some particle moved more than skin/2 since the build.
+  bool needs_rebuild(const State& s, const Box& box) const;
   void build(const State& s, const Box& box) { build_from(s.x, s.y, s.z, box); }
   // Rebuild from stored reference positions (resume).
   void build_from(std::vector<double> x, std::vector<double> y, std::vector<double> z, const Box& box);

@@ -220,4 +220,21 @@ std::vector<double> read_array(hid_t loc, const std::string& name, const std::st
   return v;
 }
 
+void write_array(hid_t loc, const std::string& name, const std::vector<std::uint32_t>& v) {
+  const hsize_t n = v.size();
+  Id s(H5Screate_simple(1, &n, nullptr));
+  Id d(H5Dcreate2(loc, name.c_str(), H5T_STD_U32LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!d.valid() || H5Dwrite(d, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail(name, "cannot write dataset");
+}
+
+std::vector<std::uint32_t> read_array_u32(hid_t loc, const std::string& name, const std::string& file) {
+  Id d = open_dataset(loc, name, file);
+  hsize_t n = 1;
+  for (auto e : shape(d)) n *= e;
+  std::vector<std::uint32_t> v(n);
+  if (H5Dread(d, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) fail(file, "cannot read " + name);
+  return v;
+}
+
 }  // namespace granvdw::h5

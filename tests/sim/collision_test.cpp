@@ -23,7 +23,7 @@ double pair_restitution(double eps, double dt, double phase = 0) {
     if (touched && r > 1.02 * p.d) break;
   }
   EXPECT_TRUE(touched);
-  const State& s = sim.state();
+  const State s = sim.state_by_id();
   return (s.vx[1] - s.vx[0]) / v;  // v_rel after / v_rel before
 }
 

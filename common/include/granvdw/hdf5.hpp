@@ -56,5 +56,7 @@ std::string read_string_dataset(hid_t loc, const std::string& name, const std::s
 void write_array(hid_t loc, const std::string& name, const std::vector<double>& v,
                  const std::vector<hsize_t>& dims);
 std::vector<double> read_array(hid_t loc, const std::string& name, const std::string& file);
+void write_array(hid_t loc, const std::string& name, const std::vector<std::uint32_t>& v);
+std::vector<std::uint32_t> read_array_u32(hid_t loc, const std::string& name, const std::string& file);
 
 }  // namespace granvdw::h5
