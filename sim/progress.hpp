@@ -1,8 +1,9 @@
 #pragma once
-// One self-overwriting status line on stderr, at most once a second, only
-// when stderr is a terminal.
-#include <chrono>
+// The simulator's progress: step, simulated time, particle-steps/s and ETA,
+// once a second on a terminal.
 #include <cstdint>
+
+#include "granvdw/status_line.hpp"
 
 namespace granvdw {
 
@@ -10,17 +11,14 @@ class Progress {
  public:
   Progress(std::int64_t first, std::int64_t last, std::size_t particles, bool enabled);
   void update(std::int64_t step, double sim_time);
-  void finish();
+  void finish() { line_.finish(); }
   double particle_steps_per_second(std::int64_t step) const;
-  double elapsed() const;
+  double elapsed() const { return line_.elapsed(); }
 
  private:
-  using Clock = std::chrono::steady_clock;
   std::int64_t first_, last_;
   std::size_t n_;
-  bool enabled_;
-  Clock::time_point start_, last_print_;
-  bool printed_ = false;
+  StatusLine line_;
 };
 
 }  // namespace granvdw

@@ -1,0 +1,32 @@
+#pragma once
+// One self-overwriting status line on stderr, shown only when stderr is a
+// terminal (logs and tests stay clean) and at most once per interval: the
+// mechanics behind the simulator's and the analyzer's progress reports.
+#include <chrono>
+#include <string>
+
+namespace granvdw {
+
+class StatusLine {
+ public:
+  StatusLine(bool enabled, std::chrono::milliseconds interval);
+  StatusLine(const StatusLine&) = delete;
+  StatusLine& operator=(const StatusLine&) = delete;
+  ~StatusLine() { finish(); }  // so that an error message starts on a line of its own
+
+  // True when a new line should be shown (enabled and the interval passed,
+  // or `force`); restarts the interval.
+  bool due(bool force = false);
+  void show(const std::string& text);
+  void finish();           // ends the line if one was shown
+  double elapsed() const;  // seconds since construction
+  static std::string hms(double seconds);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_, shown_ = false;
+  std::chrono::milliseconds interval_;
+  Clock::time_point start_, last_;
+};
+
+}  // namespace granvdw
