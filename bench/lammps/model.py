@@ -1,0 +1,76 @@
+"""The granvdw model (physics.md sections 1-3) in the terms a LAMMPS input needs.
+
+Reads the same TOML configuration and `--set section.key=value` overrides as
+granvdw-sim and derives the same quantities as common/src/params.cpp, so that
+both programs are driven from one source of parameters.
+"""
+import math
+import tomllib
+
+
+class Model:
+    def __init__(self, config_path, overrides=()):
+        with open(config_path, "rb") as f:
+            c = tomllib.load(f)
+        for item in overrides:
+            key, _, value = item.partition("=")
+            section, _, name = key.partition(".")
+            if not name or not value:
+                raise SystemExit(f"--set {item}: expected section.key=value")
+            c.setdefault(section, {})[name] = tomllib.loads(f"v = {value}")["v"]
+
+        self.d = c["particles"]["diameter"]
+        self.density = c["particles"]["density"]
+        self.m = self.density * math.pi * self.d**3 / 6
+        self.k = c["contact"]["stiffness"]
+        self.eps = c["contact"]["restitution"]
+        self.mu_pair = dashpot_from_restitution(self.eps, self.m / 2, self.k)
+        eps_w = c["contact"].get("wall_restitution")
+        self.mu_wall = self.mu_pair if eps_w is None else dashpot_from_restitution(eps_w, self.m, self.k)
+
+        vdw = c["vdw"]
+        if vdw.get("model", "shifted") != "shifted":
+            raise SystemExit("bench/lammps supports only vdw.model = \"shifted\" (the benchmarked model)")
+        hamaker, h0 = vdw["hamaker"], vdw["h0"]
+        self.h_cut = vdw.get("range", 0.25 * self.d)
+        self.U0 = hamaker * self.d / (24 * h0) + hamaker * self.d / 24 * (1 / h0 - 1 / self.h_cut)
+        self.a = self.d / vdw["shift_c"]  # shifted-force range d/c
+        self.A_s = self.U0 / (1 / self.a - 1 / (self.h_cut + self.a))
+        self.r_cut = self.d + self.h_cut
+
+        self.lx = c["box"]["lx"] * self.d
+        self.ly = c["box"]["ly"] * self.d
+        self.L = c["box"]["lz"] * self.d
+        self.amplitude = c["drive"]["amplitude"] * self.d
+        self.period = 1 / c["drive"]["frequency"]
+        self.dt = c["run"]["dt"]
+        self.skin = c["neighbor"]["skin"] * self.d
+
+    def vdw_force(self, h):
+        """Magnitude of the shifted vdW attraction at surface gap h (h < h_cut)."""
+        return self.A_s / (max(h, 0.0) + self.a) ** 2
+
+    def vdw_energy(self, h):
+        """Potential: 0 at h_cut, -U0 at contact, continued linearly in overlap."""
+        if h >= 0:
+            return -self.A_s * (1 / (h + self.a) - 1 / (self.h_cut + self.a))
+        return -self.U0 + self.vdw_force(h) * h
+
+    def lammps_gamma_pair(self):
+        """gran/hooke damps with meff * gamma_n * v_n, meff = m/2 for a pair."""
+        return self.mu_pair / (self.m / 2)
+
+    def lammps_gamma_wall(self):
+        """fix wall/gran hooke damps with m * gamma_n * v_n (the wall is infinitely heavy)."""
+        return self.mu_wall / self.m
+
+
+def dashpot_from_restitution(eps, m_eff, k):
+    le = math.log(eps)
+    return -2 * le * math.sqrt(m_eff * k) / math.sqrt(math.pi**2 + le**2)
+
+
+def restitution_from_dashpot(mu, m_eff, k):
+    gamma = mu / (2 * m_eff)
+    w2 = k / m_eff - gamma**2
+    return math.exp(-math.pi * gamma / math.sqrt(w2)) if w2 > 0 else 0.0
