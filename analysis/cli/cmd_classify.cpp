@@ -39,7 +39,7 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
   const PhaseClassifier& c = run.classifier();
   const Steadiness& s = run.steadiness();
   std::string out;
-  char buf[512];
+  char buf[2048];
   std::snprintf(buf, sizeof buf, "%s: %s  (margin %.3f, nearest: %s %s %s)\n", run.path().c_str(),
                 to_string(c.phase()), c.margin(), c.nearest().quantity.c_str(), c.nearest().relation.c_str(),
                 c.nearest().threshold_name.c_str());
@@ -51,8 +51,8 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
   if (!s.checked)
     out += "  steady      not checked (no energy series)\n";
   else
-    out += std::string("  steady      ") + (s.steady ? "yes" : "NO") + ", from step " + std::to_string(s.start_step) +
-           "\n";
+    out += std::string("  steady      ") + (s.steady ? "yes, from step " : "NO (transient cut at step ") +
+           std::to_string(s.start_step) + (s.steady ? "\n" : ")\n");
   std::snprintf(buf, sizeof buf, "  frames      %zu, steps %lld to %lld\n", run.frame_steps().size(),
                 static_cast<long long>(run.frame_steps().front()), static_cast<long long>(run.frame_steps().back()));
   out += buf;

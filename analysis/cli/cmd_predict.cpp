@@ -78,7 +78,8 @@ void add_predict_command(CLI::App& app) {
       "predict", "energy-scale map ln(T_g/U_vdw) over (A/d, phi) for a configuration (thesis fig. 3.5): where "
                  "cohesion competes with the drive");
   cmd->add_option("config", o->config, "TOML configuration (as for granvdw-sim)")->required();
-  cmd->add_option("--set", o->overrides, "override a key: section.key=value (repeatable)");
+  cmd->add_option("--set", o->overrides, "override a key: section.key=value (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_option("-o,--output", o->output, "CSV of A_d, phi, T_g, U_vdw, ln_ratio")->required();
   cmd->add_option("--amplitudes", o->amplitudes, "A/d grid, LO:HI:N")->capture_default_str();
   cmd->add_option("--fillings", o->fillings, "phi grid, LO:HI:N")->capture_default_str();

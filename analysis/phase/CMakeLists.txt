@@ -1,1 +1,15 @@
-# sources of the phase family: target_sources(granvdw_analysis PRIVATE ...)
+# Phase classification (physics.md section 6, docs/phases.md): evidence,
+# steady-state test, criteria, the run classifier, the phase-diagram table,
+# the energy-scale map and the RCP-G/PC-G boundary fit.
+target_sources(granvdw_analysis PRIVATE
+  boundary_fit.cpp
+  energy_scale.cpp
+  phase_classifier.cpp
+  phase_evidence.cpp
+  phase_table.cpp
+  phase_thresholds.cpp
+  run_classifier.cpp
+  steady_state.cpp
+)
+# Threshold files are TOML.
+target_link_libraries(granvdw_analysis PRIVATE tomlplusplus::tomlplusplus)

@@ -1,0 +1,116 @@
+#include "phase/phase_thresholds.hpp"
+
+#include <cmath>
+#include <toml++/toml.h>
+
+#include "granvdw/error.hpp"
+#include "io/number_format.hpp"
+
+namespace granvdw {
+namespace {
+
+// One entry per threshold: the name users write and the field it sets.
+struct Field {
+  const char* name;
+  double PhaseThresholds::*real = nullptr;
+  int PhaseThresholds::*integer = nullptr;
+};
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> f = {
+      {"phi_dense", &PhaseThresholds::phi_dense},
+      {"aggregate_min", nullptr, &PhaseThresholds::aggregate_min},
+      {"q6_fcc_hcp", &PhaseThresholds::q6_fcc_hcp},
+      {"profile_modes", nullptr, &PhaseThresholds::profile_modes},
+      {"wave_peak", &PhaseThresholds::wave_peak},
+      {"gas_min", &PhaseThresholds::gas_min},
+      {"packed_phi_min", &PhaseThresholds::packed_phi_min},
+      {"x_amplitude_min", &PhaseThresholds::x_amplitude_min},
+      {"noise_factor", &PhaseThresholds::noise_factor},
+      {"dense_min", &PhaseThresholds::dense_min},
+      {"crystalline_min", &PhaseThresholds::crystalline_min},
+      {"liquid_z_min", &PhaseThresholds::liquid_z_min},
+      {"liquid_dense_min", &PhaseThresholds::liquid_dense_min},
+      {"wave_amplitude_min", &PhaseThresholds::wave_amplitude_min},
+      {"wave_frames_min", &PhaseThresholds::wave_frames_min},
+  };
+  return f;
+}
+
+const Field& field(const std::string& name, const std::string& where) {
+  for (const Field& f : fields())
+    if (name == f.name) return f;
+  fail(where, "unknown threshold \"" + name + "\" (docs/phases.md lists them)");
+}
+
+// Every threshold is a positive quantity; the margins divide by them.
+void set(PhaseThresholds& t, const Field& f, double v, const std::string& where) {
+  if (!(std::isfinite(v) && v > 0)) fail(where, "a threshold must be a positive number");
+  if (f.real) {
+    t.*f.real = v;
+  } else {
+    if (std::floor(v) != v || v > 1e6) fail(where, "expected a positive integer");
+    t.*f.integer = static_cast<int>(v);
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, double>> threshold_values(const PhaseThresholds& t) {
+  std::vector<std::pair<std::string, double>> v;
+  for (const Field& f : fields()) v.emplace_back(f.name, f.real ? t.*f.real : static_cast<double>(t.*f.integer));
+  return v;
+}
+
+PhaseThresholds load_thresholds(const std::string& path, PhaseThresholds t) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    fail(path, std::string(e.description()));
+  }
+  for (const auto& [key, node] : root) {
+    const std::string name(key.str()), where = path + ": " + name;
+    const Field& f = field(name, path);
+    if (auto v = node.value_exact<double>()) set(t, f, *v, where);
+    else if (auto i = node.value_exact<std::int64_t>()) set(t, f, static_cast<double>(*i), where);
+    else fail(where, "expected a number");
+  }
+  return t;
+}
+
+void apply_thresholds(PhaseThresholds& t, const std::vector<std::string>& assignments) {
+  for (const std::string& a : assignments) {
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) fail("--threshold " + a, "expected name=value");
+    const std::string name = a.substr(0, eq), value = a.substr(eq + 1);
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size()) fail("--threshold " + a, "\"" + value + "\" is not a number");
+    set(t, field(name, "--threshold " + a), v, "--threshold " + a);
+  }
+}
+
+std::string to_toml(const PhaseThresholds& t) {
+  std::string out;
+  for (const Field& f : fields()) {
+    out += f.name;
+    out += " = ";
+    if (f.real) {
+      io::append_real(out, t.*f.real);
+      // TOML needs a decimal point or exponent for a float.
+      if (out.find_first_of(".eE", out.rfind('=')) == std::string::npos) out += ".0";
+    } else {
+      io::append_integer(out, t.*f.integer);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace granvdw

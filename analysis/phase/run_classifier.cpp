@@ -1,0 +1,155 @@
+#include "phase/run_classifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "frame.hpp"
+#include "granvdw/config.hpp"
+#include "granvdw/error.hpp"
+#include "granvdw/h5md_reader.hpp"
+#include "granvdw/params.hpp"
+#include "phase/steady_state.hpp"
+
+namespace granvdw {
+namespace {
+
+// The potential energy is the sum of the stored parts that exist.
+std::optional<Series> potential_energy(const H5mdReader& r) {
+  std::optional<Series> sum;
+  for (const char* part : {"elastic_energy", "vdw_energy", "gravity_energy"}) {
+    if (!r.has_series(part)) continue;
+    Series s = r.series(part);
+    if (!sum) {
+      sum = std::move(s);
+    } else {
+      if (s.step != sum->step) fail(r.path() + ": /observables/" + part, "sampled at other steps than the rest");
+      for (std::size_t i = 0; i < s.value.size(); ++i) sum->value[i] += s.value[i];
+    }
+  }
+  return sum;
+}
+
+Steadiness test_steadiness(const H5mdReader& r, const std::optional<Config>& config) {
+  Steadiness out;
+  std::vector<std::pair<const char*, Series>> series;
+  if (r.has_series("kinetic_energy")) series.emplace_back("kinetic energy", r.series("kinetic_energy"));
+  if (auto p = potential_energy(r)) series.emplace_back("potential energy", std::move(*p));
+  if (series.empty()) return out;
+  out.checked = true;
+  for (auto& [name, s] : series) {
+    const std::size_t n = s.value.size();
+    // Samples per drive cycle; without a known frequency SteadyState falls
+    // back to batches of n/20.
+    std::size_t per_cycle = n;
+    if (config && n > 1 && s.time.back() > s.time.front()) {
+      const double dt = (s.time.back() - s.time.front()) / static_cast<double>(n - 1);
+      per_cycle = static_cast<std::size_t>(std::max(1L, std::lround(1.0 / (config->drive.frequency * dt))));
+    }
+    SteadyState test(per_cycle);
+    test.compute(s.step, s.value);
+    char buf[240];
+    if (test.too_short()) {
+      std::snprintf(buf, sizeof buf, "%s: %zu samples are too few to tell (at least %zu batches needed)", name, n,
+                    SteadyState::kMinBatches);
+      out.drifting.emplace_back(buf);
+    } else if (!test.steady()) {
+      std::snprintf(buf, sizeof buf,
+                    "%s still drifting: %+.3g J (%+.1f%%) between the halves of its last %zu batches of %zu samples",
+                    name, test.drift(), 100 * test.drift() / std::fabs(test.steady_mean()),
+                    test.batches() - test.truncated_batches(), test.batch_size());
+      out.drifting.emplace_back(buf);
+    }
+    out.start_step = std::max(out.start_step, test.start_step());
+  }
+  out.steady = out.drifting.empty();
+  return out;
+}
+
+RunParameters parameters_of(const Config& c) {
+  const Params p = derive(c);
+  RunParameters r;
+  r.amplitude_d = c.drive.amplitude;
+  r.filling_fraction = p.filling_fraction;
+  r.restitution = c.contact.restitution;
+  r.hamaker = c.vdw.model == VdwModel::off ? 0 : c.vdw.hamaker;
+  r.gravity = c.gravity.g;
+  r.seed = static_cast<std::int64_t>(c.init.seed);
+  r.particles = p.n;
+  r.init_mode = to_string(c.init.mode);
+  r.vdw_model = to_string(c.vdw.model);
+  return r;
+}
+
+}  // namespace
+
+RunClassifier::RunClassifier(ClassifyOptions options)
+    : options_(std::move(options)), evidence_(options_.thresholds), classifier_(options_.thresholds) {
+  if (options_.last == 0) fail("classify", "--last must be at least 1");
+}
+
+void RunClassifier::compute(const std::string& path) {
+  path_ = path;
+  warnings_.clear();
+  frame_steps_.clear();
+  parameters_ = {};
+  const H5mdReader reader(path);
+  warnings_ = reader.warnings();
+  if (reader.n_frames() == 0) fail(path, "holds no complete frame");
+
+  std::optional<Config> config;
+  if (auto text = reader.config_text(); text && !text->empty()) {
+    try {
+      config = parse_config(*text, path + ": /parameters/config");
+      parameters_ = parameters_of(*config);
+    } catch (const Error& e) {
+      warnings_.push_back(std::string("stored configuration not readable, run parameters unknown: ") + e.what());
+    }
+  } else {
+    warnings_.emplace_back("no /parameters/config: run parameters unknown");
+  }
+  std::optional<double> d = options_.diameter;
+  if (!d) d = reader.diameter();
+  if (!d && config) d = config->particles.diameter;
+  if (!d) fail(path, "stores no particle diameter; give it (--diameter)");
+
+  steadiness_ = test_steadiness(reader, config);
+  for (const std::string& s : steadiness_.drifting) warnings_.push_back("not steady: " + s);
+
+  // The frames to pool: the last `last` at or after the steady start.
+  const std::size_t nf = reader.n_frames();
+  const std::int64_t start = options_.from_step ? *options_.from_step
+                             : steadiness_.checked ? steadiness_.start_step
+                                                   : reader.step(0);
+  std::size_t first = nf;
+  while (first > 0 && reader.step(first - 1) >= start) --first;
+  char buf[240];
+  if (first == nf) {
+    std::snprintf(buf, sizeof buf, "no frame at or after step %lld; classified from the last frames",
+                  static_cast<long long>(start));
+    warnings_.emplace_back(buf);
+    first = 0;
+  }
+  const std::size_t begin = std::max(first, nf > options_.last ? nf - options_.last : 0);
+  if (nf - begin < options_.last && first > 0) {
+    std::snprintf(buf, sizeof buf, "only %zu frames at or after step %lld (asked for %zu)", nf - begin,
+                  static_cast<long long>(start), options_.last);
+    warnings_.emplace_back(buf);
+  }
+  if (!steadiness_.checked && !options_.from_step)
+    warnings_.emplace_back("no energy series: steady state not checked; classified from the last " +
+                           std::to_string(nf - begin) + " frames");
+
+  FrameAnalysis analysis(options_.analysis);
+  evidence_.reset();
+  for (std::size_t i = begin; i < nf; ++i) {
+    const Frame f = load_frame(reader, i, *d);
+    analysis.compute(f);
+    evidence_.accumulate(f, analysis);
+    frame_steps_.push_back(f.step);
+  }
+  classifier_.compute(evidence_.evidence());
+  for (const std::string& r : classifier_.remarks()) warnings_.push_back(r);
+}
+
+}  // namespace granvdw

@@ -1,0 +1,81 @@
+#pragma once
+// The phase of one run (an H5MD file): read its parameters, find where its
+// energy series became steady, analyse the last steady frames, pool their
+// evidence and classify it. Files of other programs (no /parameters/config,
+// no energy series) are classified from the frames selected, with a warning.
+//
+// Steady state: kinetic and potential (elastic + vdW + gravity) energy are
+// tested separately (SteadyState, batches of one drive cycle); the steady
+// part starts when both have settled. The thesis sees crystallisation set in
+// when the potential energy converges, long after the total energy (5.2), so
+// the potential energy is the stricter test.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "phase/phase_classifier.hpp"
+#include "phase/phase_evidence.hpp"
+#include "phase/phase_thresholds.hpp"
+#include "pipeline.hpp"
+
+namespace granvdw {
+
+// From the run's stored configuration; NaN / empty where the file has none.
+struct RunParameters {
+  double amplitude_d = NAN;      // A/d
+  // N (pi/6) d^3 / (lx ly L) of the run's N: runs started from another
+  // run's frame store N, not the phi that gave it, so only this form
+  // compares equal between the protocols of a sweep point.
+  double filling_fraction = NAN;
+  double restitution = NAN;
+  double hamaker = NAN;          // J, 0 when vdw.model = "off"
+  double gravity = NAN;          // m/s^2
+  std::int64_t seed = -1;
+  std::int64_t particles = 0;
+  std::string init_mode, vdw_model;
+};
+
+struct ClassifyOptions {
+  std::size_t last = 20;                  // frames to pool
+  std::optional<std::int64_t> from_step;  // overrides the detected steady start
+  std::optional<double> diameter;         // for files that do not store it (m)
+  PhaseThresholds thresholds;
+  AnalysisSettings analysis;
+};
+
+struct Steadiness {
+  bool checked = false;  // the file has energy series to test
+  bool steady = false;
+  std::int64_t start_step = 0;          // where the steady part begins
+  std::vector<std::string> drifting;    // "potential energy still drifting ..." lines
+};
+
+class RunClassifier {
+ public:
+  explicit RunClassifier(ClassifyOptions options = {});
+
+  // Throws granvdw::Error naming the file for unreadable input.
+  void compute(const std::string& path);
+
+  const std::string& path() const { return path_; }
+  const RunParameters& parameters() const { return parameters_; }
+  const Steadiness& steadiness() const { return steadiness_; }
+  const std::vector<std::int64_t>& frame_steps() const { return frame_steps_; }  // frames pooled
+  const PhaseEvidence& evidence() const { return evidence_; }
+  const PhaseClassifier& classifier() const { return classifier_; }
+  // Everything a reader should know before trusting the label.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  ClassifyOptions options_;
+  std::string path_;
+  RunParameters parameters_;
+  Steadiness steadiness_;
+  std::vector<std::int64_t> frame_steps_;
+  PhaseEvidence evidence_;
+  PhaseClassifier classifier_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace granvdw

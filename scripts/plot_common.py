@@ -1,0 +1,54 @@
+"""What the plot_*.py scripts share: saving, run parameters, phase styles."""
+import math
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# One marker per phase label (thesis fig. 4.1 colours: aqua RCP-G, orange PC-G).
+STYLES = {
+    "cluster": dict(marker="s", color="black", label="cluster"),
+    "RCP-G": dict(marker="o", color="darkturquoise", label="RCP-G"),
+    "PC-G": dict(marker="D", color="darkorange", label="PC-G"),
+    "L-G": dict(marker="^", color="purple", label="L-G (no cohesion)"),
+    "homogeneous-gas": dict(marker="o", color="white", edgecolors="black", label="homogeneous gas"),
+    "homogeneous-liquid": dict(marker="v", color="royalblue", label="homogeneous liquid"),
+    "traveling-wave": dict(marker="*", color="crimson", label="traveling wave"),
+    "failed": dict(marker="x", color="grey", label="failed"),
+}
+
+
+def save(fig, prefix):
+    """PREFIX.png and PREFIX.pdf; returns their paths."""
+    paths = [prefix + ".png", prefix + ".pdf"]
+    fig.savefig(paths[0], dpi=150, bbox_inches="tight")
+    fig.savefig(paths[1], bbox_inches="tight")
+    plt.close(fig)
+    return paths
+
+
+def run_parameters(path):
+    """A/d, phi (from N, as the table has it), eps and the diameter of a
+    granvdw-sim trajectory, from its /parameters attributes."""
+    with h5py.File(path, "r") as f:
+        par = f["parameters"]
+        d = float(par["particles"].attrs["diameter"])
+        n = f["particles/all/position/value"].shape[1]
+        box = par["box"].attrs
+        volume = float(box["lx"]) * float(box["ly"]) * float(box["lz"]) * d ** 3
+        return {
+            "A_d": float(par["drive"].attrs["amplitude"]),
+            "phi": n * math.pi / 6 * d ** 3 / volume,
+            "eps": float(par["contact"].attrs["restitution"]),
+            "d": d,
+            "n": n,
+        }
+
+
+def source_of(observables_path):
+    """The trajectory an observables file of granvdw-analyze was made from."""
+    with h5py.File(observables_path, "r") as f:
+        s = f.attrs["source"]
+        return s.decode() if isinstance(s, bytes) else str(s)

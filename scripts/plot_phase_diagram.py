@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Phase diagram in (A/d, phi), one marker per label (thesis fig. 4.1).
+
+    scripts/plot_phase_diagram.py phase_diagram.csv -o phase_diagram [--eps 0.9]
+        [--energy-scale energy_scale.csv]
+
+Input: a table of `granvdw-analyze table`. Runs of one point (seeds,
+protocols) share a marker: their common label, or -- when they disagree --
+the random start's label ringed in red (metastable, thesis 3.4.2). Rows of
+other eps, H or g than the chosen ones are left out (default: the most
+common). --energy-scale adds the contours ln(T_g/U_vdw) = -1, 0, 1 of
+`granvdw-analyze predict` (thesis fig. 3.5). Writes PREFIX.png and PREFIX.pdf.
+"""
+import argparse
+import collections
+import csv
+
+import numpy as np
+
+from plot_common import STYLES, plt, save
+
+
+def most_common(rows, key):
+    values = [r[key] for r in rows if r[key] != ""]
+    return collections.Counter(values).most_common(1)[0][0] if values else ""
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("table")
+    p.add_argument("-o", "--output", default="phase_diagram", help="prefix of the PNG and PDF")
+    p.add_argument("--eps", help="restitution coefficient to show")
+    p.add_argument("--hamaker", help="Hamaker constant to show")
+    p.add_argument("--gravity", help="gravity to show")
+    p.add_argument("--energy-scale", help="CSV of granvdw-analyze predict")
+    a = p.parse_args()
+
+    with open(a.table, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise SystemExit("%s: no rows" % a.table)
+    chosen = {"eps": a.eps, "H": a.hamaker, "g": a.gravity}
+    for key in chosen:
+        if chosen[key] is None:
+            chosen[key] = most_common(rows, key)
+    shown = [r for r in rows if all(r[k] == v or r[k] == "" for k, v in chosen.items())]
+
+    points = collections.defaultdict(list)
+    for r in shown:
+        points[(float(r["A_d"]), round(float(r["phi"]), 4))].append(r)
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    if a.energy_scale:
+        m = np.genfromtxt(a.energy_scale, delimiter=",", names=True)
+        amps, fills = np.unique(m["A_d"]), np.unique(m["phi"])
+        z = m["ln_ratio"].reshape(len(fills), len(amps))
+        cs = ax.contour(amps, fills, z, levels=[-1, 0, 1], colors="grey", linestyles=["--", ":", "--"],
+                        linewidths=0.8)
+        ax.clabel(cs, fmt={-1: "ln(T_g/U) = -1", 0: "0", 1: "1"}, fontsize=7)
+
+    drawn = set()
+    ringed = False
+    for (amp, phi), group in sorted(points.items()):
+        labels = [r["label"] for r in group if r["label"] != "failed"]
+        random = [r["label"] for r in group if r["protocol"] == "random" and r["label"] != "failed"]
+        label = (random or labels or ["failed"])[0]
+        style = dict(STYLES.get(label, dict(marker="?", color="red", label=label)))
+        legend = style.pop("label")
+        style.setdefault("edgecolors", "black" if label != "failed" else None)
+        ax.scatter([amp], [phi], s=70, zorder=3, label=legend if label not in drawn else None, **style)
+        drawn.add(label)
+        if len(set(labels)) > 1:
+            ax.scatter([amp], [phi], s=260, facecolors="none", edgecolors="red", linewidths=1.5, zorder=2,
+                       label=None if ringed else "metastable (protocols disagree)")
+            ringed = True
+
+    ax.set_xlabel("A / d")
+    ax.set_ylabel(r"$\bar\phi$")
+    title = "eps = %s" % chosen["eps"]
+    if chosen["H"]:
+        title += ", H = %s J" % chosen["H"]
+    if chosen["g"] not in ("", "0"):
+        title += ", g = %s m/s$^2$" % chosen["g"]
+    ax.set_title(title)
+    amps = [k[0] for k in points]
+    fills = [k[1] for k in points]
+    pad_a = 0.1 * (max(amps) - min(amps) or 0.2)
+    pad_f = 0.1 * (max(fills) - min(fills) or 0.05)
+    ax.set_xlim(min(amps) - pad_a, max(amps) + pad_a)
+    ax.set_ylim(min(fills) - pad_f, max(fills) + pad_f)
+    ax.legend(fontsize=8, loc="best", framealpha=0.9)
+    ax.grid(alpha=0.3)
+    for path in save(fig, a.output):
+        print(path)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,187 @@
+#pragma once
+// Synthetic configurations for the phase tests, in a slab periodic in x and
+// y between two walls (a centre keeps d/2 from each):
+// - crystal plugs (fcc, hcp) cut from tests/analysis/lattices.hpp;
+// - jammed random packings: random centres in a region, overlaps removed by
+//   FIRE minimisation of the harmonic soft-sphere energy (the standard way to
+//   make random close packing); above phi_J ~ 0.64 they stay jammed with
+//   small overlaps, below it they relax to an unjammed random packing;
+// - random gas: non-overlapping centres with gaps of at least 0.05 d, so
+//   that no two count as neighbours at r_c = 1.01 d.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "analysis/lattices.hpp"
+#include "frame.hpp"
+#include "granvdw/neighbor_list.hpp"
+
+namespace granvdw::packing {
+
+struct Region {  // in the frame's units (m)
+  double x0, x1;  // x0 = x1 = 0: all of x (periodic)
+  double z0, z1;  // centres stay within [z0 + d/2, z1 - d/2]
+};
+
+inline double volume_fraction_count(double phi, double volume, double d) {
+  return std::round(phi * volume / (std::numbers::pi / 6 * d * d * d));
+}
+
+// Appends n jammed (or, below phi_J, relaxed) random spheres to `f`, which
+// holds none yet in the region. Boundaries of the region act as walls while
+// minimising; particles already in `f` are not moved and not seen.
+inline void add_jammed(Frame& f, Region r, std::size_t n, std::uint64_t seed) {
+  const double d = f.diameter;
+  const bool periodic_x = r.x0 == r.x1;
+  const double xlo = periodic_x ? 0 : r.x0 + 0.5 * d, xhi = periodic_x ? f.box.lx : r.x1 - 0.5 * d;
+  const double zlo = r.z0 + 0.5 * d, zhi = r.z1 - 0.5 * d;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> x(n), y(n), z(n), vx(n, 0), vy(n, 0), vz(n, 0), fx(n), fy(n), fz(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = xlo + (xhi - xlo) * u(rng);
+    y[i] = f.box.ly * u(rng);
+    z[i] = zlo + (zhi - zlo) * u(rng);
+  }
+  NeighborList nl;
+  // Energy: sum over pairs of (1 - r/d)^2 / 2 plus the walls'; forces are
+  // dimensionless, and the FIRE time step carries a factor d so that
+  // positions stay in metres.
+  // The pair list has a skin of 0.2 d: it is rebuilt once a particle has
+  // moved 0.1 d since the last build.
+  std::vector<double> x0, y0, z0;
+  const auto moved_far = [&] {
+    if (x0.empty()) return true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+      if (dx * dx + dy * dy + dz * dz > 0.01 * d * d) return true;
+    }
+    return false;
+  };
+  const auto forces = [&] {
+    if (moved_far()) {
+      for (std::size_t i = 0; i < n; ++i) {
+        x[i] = Box::wrap(x[i], f.box.lx);
+        y[i] = Box::wrap(y[i], f.box.ly);
+      }
+      build_neighbor_list(x, y, z, f.box, 1.2 * d, nl);
+      x0 = x;
+      y0 = y;
+      z0 = z;
+    }
+    double fmax = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      fx[i] = fy[i] = fz[i] = 0;
+      for (std::uint32_t j : nl.of(i)) {
+        double dx = x[i] - x[j], dy = y[i] - y[j];
+        const double dz = z[i] - z[j];
+        f.box.minimum_image(dx, dy);
+        const double rr = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (rr >= d) continue;
+        const double s = (1 - rr / d) / rr;
+        fx[i] += s * dx;
+        fy[i] += s * dy;
+        fz[i] += s * dz;
+      }
+      if (z[i] < zlo) fz[i] += (zlo - z[i]) / d;
+      if (z[i] > zhi) fz[i] -= (z[i] - zhi) / d;
+      if (!periodic_x && x[i] < xlo) fx[i] += (xlo - x[i]) / d;
+      if (!periodic_x && x[i] > xhi) fx[i] -= (x[i] - xhi) / d;
+      fmax = std::max(fmax, std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]));
+    }
+    return fmax;
+  };
+  // FIRE (Bitzek et al. 2006) with its published parameters.
+  double dt = 0.05 * d, alpha = 0.1;
+  int downhill = 0;
+  for (int step = 0; step < 20000; ++step) {
+    if (forces() < 1e-5) break;
+    double power = 0, vv = 0, ff = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      power += fx[i] * vx[i] + fy[i] * vy[i] + fz[i] * vz[i];
+      vv += vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+      ff += fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i];
+    }
+    const double mix = ff > 0 ? std::sqrt(vv / ff) : 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      vx[i] = (1 - alpha) * vx[i] + alpha * mix * fx[i];
+      vy[i] = (1 - alpha) * vy[i] + alpha * mix * fy[i];
+      vz[i] = (1 - alpha) * vz[i] + alpha * mix * fz[i];
+    }
+    if (power > 0 && ++downhill > 5) {
+      dt = std::min(dt * 1.1, 0.5 * d);
+      alpha *= 0.99;
+    } else if (power <= 0) {
+      downhill = 0;
+      dt *= 0.5;
+      alpha = 0.1;
+      std::fill(vx.begin(), vx.end(), 0.0);
+      std::fill(vy.begin(), vy.end(), 0.0);
+      std::fill(vz.begin(), vz.end(), 0.0);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      vx[i] += dt * fx[i] / d;
+      vy[i] += dt * fy[i] / d;
+      vz[i] += dt * fz[i] / d;
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    f.x.push_back(Box::wrap(x[i], f.box.lx));
+    f.y.push_back(Box::wrap(y[i], f.box.ly));
+    f.z.push_back(std::clamp(z[i], f.box.zlo + 0.5 * d, f.box.zhi - 0.5 * d));
+  }
+}
+
+// Appends n gas centres in the region, at least 1.05 d from every centre of `f`.
+inline void add_gas(Frame& f, Region r, std::size_t n, std::mt19937_64& rng) {
+  const double d = f.diameter, gap = 1.05 * d;
+  const bool periodic_x = r.x0 == r.x1;
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t placed = 0, tries = 0; placed < n; ++tries) {
+    if (tries > 1000 * n) throw std::runtime_error("gas does not fit");
+    const double x = periodic_x ? f.box.lx * u(rng) : r.x0 + (r.x1 - r.x0) * u(rng);
+    const double y = f.box.ly * u(rng);
+    const double z = r.z0 + 0.5 * d + (r.z1 - r.z0 - d) * u(rng);
+    bool free = true;
+    for (std::size_t j = 0; j < f.size() && free; ++j) {
+      double dx = x - f.x[j], dy = y - f.y[j];
+      const double dz = z - f.z[j];
+      f.box.minimum_image(dx, dy);
+      free = dx * dx + dy * dy + dz * dz >= gap * gap;
+    }
+    if (!free) continue;
+    f.x.push_back(Box::wrap(x, f.box.lx));
+    f.y.push_back(y);
+    f.z.push_back(z);
+    ++placed;
+  }
+}
+
+// Gaussian displacements of width sigma, as thermal motion would make.
+inline void jitter(Frame& f, double sigma, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0, sigma);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.x[i] = Box::wrap(f.x[i] + g(rng), f.box.lx);
+    f.y[i] = Box::wrap(f.y[i] + g(rng), f.box.ly);
+    f.z[i] = std::clamp(f.z[i] + g(rng), f.box.zlo + 0.5 * f.diameter, f.box.zhi - 0.5 * f.diameter);
+  }
+}
+
+// A crystal plug: `lattice` (whole cells in y, `cells_x` in x from x = 0)
+// touching both walls, in a box of length lx.
+inline Frame crystal_plug(Frame lattice, double lx) {
+  const double d = lattice.diameter;
+  const auto [zmin, zmax] = std::minmax_element(lattice.z.begin(), lattice.z.end());
+  lattice.box.zlo = *zmin - 0.5 * d;
+  lattice.box.zhi = *zmax + 0.5 * d;
+  lattice.box.lx = lx;
+  return lattice;
+}
+
+}  // namespace granvdw::packing

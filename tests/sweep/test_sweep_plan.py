@@ -1,0 +1,91 @@
+"""The points a sweep file makes (workflow/sweep.py): grid, protocols and
+the start of each run."""
+import os
+import sys
+import tempfile
+import textwrap
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
+from sweep import Sweep, SweepError  # noqa: E402
+
+
+def sweep(text):
+    f = tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False)
+    f.write(textwrap.dedent(text))
+    f.close()
+    try:
+        return Sweep(f.name)
+    finally:
+        os.unlink(f.name)
+
+
+GRID = """
+    base = "base.toml"
+    [grid]
+    amplitude = [0.5, 0.3, 0.4]
+    filling_fraction = [0.16]
+    restitution = [0.8, 0.9]
+    protocols = %s
+    [runs]
+    "run.steps" = 1000
+    [runs.anneal]
+    "run.steps" = 500
+"""
+
+
+class Plan(unittest.TestCase):
+    def test_grid_and_names(self):
+        s = sweep(GRID % '["random"]')
+        self.assertEqual(len(s.points), 6)
+        p = s.by_name["A0.3_fil0.16_res0.8_s1_random"]
+        self.assertEqual(p.values, {"amplitude": 0.3, "filling_fraction": 0.16, "restitution": 0.8, "seed": 1})
+        self.assertIn("drive.amplitude=0.3", p.overrides)
+        self.assertIn("contact.restitution=0.8", p.overrides)
+        self.assertIn("init.mode=random", p.overrides)
+        self.assertIn("run.steps=1000", p.overrides)
+        self.assertEqual(p.meta(), ["A_d=0.3", "phi=0.16", "eps=0.8", "seed=1"])
+
+    def test_anneal_walks_down_from_the_random_run_at_the_top(self):
+        s = sweep(GRID % '["random", "anneal"]')
+        anneal = {p.values["amplitude"]: p for p in s.points
+                  if p.protocol == "anneal" and p.values["restitution"] == 0.9}
+        self.assertEqual(sorted(anneal), [0.3, 0.4])  # the top one would repeat the random run
+        self.assertEqual(anneal[0.4].source, "A0.5_fil0.16_res0.9_s1_random")
+        self.assertEqual(anneal[0.3].source, "A0.4_fil0.16_res0.9_s1_anneal")
+        o = anneal[0.3].overrides
+        self.assertIn("init.mode=file", o)
+        self.assertIn("init.from=runs/A0.4_fil0.16_res0.9_s1_anneal.h5", o)
+        self.assertIn("init.frame=-1", o)
+        self.assertIn("run.steps=500", o)  # the protocol's own override wins
+        self.assertNotIn("run.steps=1000", o)
+
+    def test_anneal_alone_starts_the_chain_from_a_random_gas(self):
+        s = sweep(GRID % '["anneal"]')
+        top = s.by_name["A0.5_fil0.16_res0.9_s1_anneal"]
+        self.assertEqual(top.source, "")
+        self.assertIn("init.mode=random", top.overrides)
+
+    def test_swap_pairs_mirrored_amplitudes(self):
+        s = sweep(GRID % '["random", "swap"]')
+        swap = {p.values["amplitude"]: p.source for p in s.points
+                if p.protocol == "swap" and p.values["restitution"] == 0.9}
+        self.assertEqual(swap, {0.3: "A0.5_fil0.16_res0.9_s1_random", 0.5: "A0.3_fil0.16_res0.9_s1_random"})
+
+    def test_bad_sweeps_are_refused(self):
+        with self.assertRaises(SweepError):
+            sweep(GRID % '["swap"]')  # nothing to swap from
+        with self.assertRaises(SweepError):
+            sweep(GRID % '["quench"]')
+        with self.assertRaises(SweepError):
+            sweep('base = "b.toml"\n[grid]\namplitude = [0.3]\n')  # no filling fraction
+        with self.assertRaises(SweepError):
+            sweep('base = "b.toml"\nbsae = 1\n[grid]\namplitude = [0.3]\nfilling_fraction = [0.1]\n')
+
+    def test_classify_arguments(self):
+        s = sweep(GRID % '["random"]' + '\n[classify]\nlast = 7\nthreshold = ["gas_min=0.05"]\n')
+        self.assertEqual(s.classify_args(), ["--last", "7", "--threshold", "gas_min=0.05"])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,129 @@
+#!/usr/bin/python3
+"""One sweep point, as the Snakefile runs it: simulate, then classify.
+
+A point that fails for a reason of its own (the simulator or the classifier
+rejects it) does not fail its Snakemake job: it records the failure in its
+status file and gets a row labelled "failed", so that the other points and
+the table go on. An interrupted simulation (a signal, e.g. SLURM's time
+limit) does fail the job: the simulator has checkpointed, and the next
+invocation resumes it.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+
+def last_line(path):
+    try:
+        with open(path, errors="replace") as f:
+            lines = [l.strip() for l in f if l.strip()]
+        return lines[-1] if lines else ""
+    except OSError:
+        return ""
+
+
+def write_status(path, text):
+    with open(path + ".tmp", "w") as f:
+        f.write(text + "\n")
+    os.replace(path + ".tmp", path)
+
+
+def status_of(path):
+    with open(path) as f:
+        return f.read().strip()
+
+
+def run_simulator(a, mode):
+    cmd = [a.sim, a.base, "-o", a.out, "-q", "--threads", str(a.threads), mode]
+    for s in a.set:
+        cmd += ["--set", s]
+    with open(a.log, "a") as log:
+        log.write("$ " + " ".join(cmd) + "\n")
+        log.flush()
+        return subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+
+
+def simulate(a):
+    os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
+    os.makedirs(os.path.dirname(a.log) or ".", exist_ok=True)
+    if a.source_status and status_of(a.source_status) != "ok":
+        write_status(a.status, "failed: its start point failed (%s)" % a.source_status)
+        return 0
+    # An existing run with a checkpoint continues (to a raised run.steps, or
+    # after an interruption); one whose other settings the sweep changed
+    # since starts over.
+    resume = os.path.exists(a.out) and os.path.exists(a.out + ".ckpt")
+    rc = run_simulator(a, "--resume" if resume else "--force")
+    if resume and rc == 1 and "differs from the checkpointed run" in last_line(a.log):
+        rc = run_simulator(a, "--force")
+    if rc == 0:
+        write_status(a.status, "ok")
+        return 0
+    if rc >= 128 or rc < 0:
+        print("simulation interrupted (exit %d); rerun the workflow to resume it" % rc, file=sys.stderr)
+        return rc if rc > 0 else 128 - rc
+    write_status(a.status, "failed: simulator exit %d: %s" % (rc, last_line(a.log)))
+    return 0
+
+
+def failed_row(a, reason):
+    meta = dict(kv.split("=", 1) for kv in a.meta)
+    columns = ["path", "A_d", "phi", "eps", "H", "g", "seed", "protocol", "label", "warnings"]
+    row = dict(meta, path=a.run, protocol=a.protocol, label="failed", warnings=reason)
+    with open(a.csv, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
+        w.writeheader()
+        w.writerow({c: row.get(c, "") for c in columns})
+    with open(a.json, "w") as f:
+        json.dump({"file": a.run, "label": "failed", "protocol": a.protocol, "reason": reason}, f, indent=2)
+        f.write("\n")
+
+
+def classify(a):
+    os.makedirs(os.path.dirname(a.csv) or ".", exist_ok=True)
+    status = status_of(a.status)
+    if status != "ok":
+        failed_row(a, status)
+        return 0
+    cmd = [a.analyze, "classify", a.run, "--csv", a.csv, "--json", "-o", a.json, "--protocol", a.protocol]
+    cmd += a.args
+    with open(a.log, "w") as log:
+        log.write("$ " + " ".join(cmd) + "\n")
+        log.flush()
+        rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT)
+    if rc != 0:
+        failed_row(a, "classification failed: " + last_line(a.log))
+    return 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("simulate")
+    s.add_argument("--sim", required=True)
+    s.add_argument("--base", required=True)
+    s.add_argument("--out", required=True)
+    s.add_argument("--status", required=True)
+    s.add_argument("--log", required=True)
+    s.add_argument("--threads", type=int, default=1)
+    s.add_argument("--source-status", default="")
+    s.add_argument("--set", nargs="*", default=[])
+    c = sub.add_parser("classify")
+    c.add_argument("--analyze", required=True)
+    c.add_argument("--status", required=True)
+    c.add_argument("--run", required=True)
+    c.add_argument("--csv", required=True)
+    c.add_argument("--json", required=True)
+    c.add_argument("--log", required=True)
+    c.add_argument("--protocol", required=True)
+    c.add_argument("--meta", nargs="*", default=[], help="NAME=VALUE columns of a failed row")
+    c.add_argument("--args", nargs=argparse.REMAINDER, default=[], help="extra classify arguments")
+    a = p.parse_args()
+    return simulate(a) if a.command == "simulate" else classify(a)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

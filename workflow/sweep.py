@@ -1,0 +1,169 @@
+"""A parameter sweep: a base configuration and a grid (docs/phases.md, "Sweeps").
+
+The sweep file (TOML) names the base configuration and the grid:
+
+    name = "tiny"
+    base = "../demo.toml"            # relative to the sweep file
+    [grid]
+    amplitude = [0.3, 0.5]           # A/d           -> drive.amplitude
+    filling_fraction = [0.1, 0.16]   # phi           -> system.filling_fraction
+    restitution = [0.9]              # eps           -> contact.restitution  (optional)
+    hamaker = [8e-20]                # H in J        -> vdw.hamaker          (optional)
+    gravity = [0.0]                  # g in m/s^2    -> gravity.g            (optional)
+    seeds = [1]                      #               -> init.seed            (default [1])
+    protocols = ["random", "anneal"] # random | anneal | swap
+    [runs]                           # "section.key" = value for every run
+    "run.steps" = 4000
+    [runs.anneal]                    # extra overrides for one protocol
+    [classify]
+    last = 5                         # frames pooled (classify --last)
+    thresholds = "my.toml"           # optional, relative to the sweep file
+    threshold = ["gas_min=0.03"]     # optional overrides
+    [simulate]
+    threads = 1                      # OpenMP threads per run
+    runtime = 60                     # minutes per run (SLURM)
+    mem_mb = 1000                    # per run (SLURM)
+
+Protocols (thesis 3.4.2, 5.3.1), per line of the grid (equal phi, eps, H, g,
+seed), amplitudes sorted:
+- random: a random gas start (init.mode = "random").
+- anneal: start from the final frame of the anneal run at the next higher A;
+  the highest A starts from the random run there (or from a random gas when
+  the sweep has no random protocol), so it adds no run of its own.
+- swap: start from the final frame of the random run at the mirrored
+  amplitude (first with last, second with second-to-last, ...), the
+  irreversibility test of thesis 5.3.1; needs the random protocol.
+"""
+import itertools
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+PROTOCOLS = ("random", "anneal", "swap")
+GRID_KEYS = {
+    "amplitude": "drive.amplitude",
+    "filling_fraction": "system.filling_fraction",
+    "restitution": "contact.restitution",
+    "hamaker": "vdw.hamaker",
+    "gravity": "gravity.g",
+}
+
+
+@dataclass
+class Point:
+    name: str
+    protocol: str
+    values: dict  # grid key -> value, plus "seed"
+    source: str = ""  # name of the point whose final frame starts this one
+    overrides: list = field(default_factory=list)  # "section.key=value"
+
+    def meta(self):
+        """Table columns of this point, for a row of a failed run."""
+        names = {"amplitude": "A_d", "filling_fraction": "phi", "restitution": "eps", "hamaker": "H",
+                 "gravity": "g", "seed": "seed"}
+        return ["%s=%s" % (names[k], v) for k, v in self.values.items()]
+
+
+def toml_value(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    return str(v)
+
+
+def fmt(v):
+    return format(v, "g") if isinstance(v, float) else str(v)
+
+
+class SweepError(ValueError):
+    pass
+
+
+class Sweep:
+    def __init__(self, path):
+        self.path = Path(path).resolve()
+        with open(self.path, "rb") as f:
+            data = tomllib.load(f)
+        where = str(self.path)
+        known = {"name", "base", "grid", "runs", "classify", "simulate"}
+        unknown = set(data) - known
+        if unknown:
+            raise SweepError("%s: unknown keys %s" % (where, ", ".join(sorted(unknown))))
+        self.name = data.get("name", self.path.stem)
+        if "base" not in data:
+            raise SweepError("%s: names no base configuration (base = ...)" % where)
+        self.base = (self.path.parent / data["base"]).resolve()
+        grid = dict(data.get("grid", {}))
+        self.seeds = grid.pop("seeds", [1])
+        self.protocols = grid.pop("protocols", ["random"])
+        bad = [p for p in self.protocols if p not in PROTOCOLS]
+        if bad:
+            raise SweepError("%s: unknown protocols %s (random, anneal, swap)" % (where, bad))
+        if "swap" in self.protocols and "random" not in self.protocols:
+            raise SweepError("%s: the swap protocol starts from random runs; add \"random\"" % where)
+        unknown = set(grid) - set(GRID_KEYS)
+        if unknown:
+            raise SweepError("%s: unknown grid keys %s" % (where, ", ".join(sorted(unknown))))
+        if not grid.get("amplitude") or not grid.get("filling_fraction"):
+            raise SweepError("%s: the grid needs amplitude and filling_fraction" % where)
+        self.grid = {k: list(v) for k, v in grid.items()}
+        runs = dict(data.get("runs", {}))
+        self.protocol_overrides = {p: runs.pop(p, {}) for p in PROTOCOLS}
+        self.overrides = runs
+        self.classify = data.get("classify", {})
+        self.simulate = data.get("simulate", {})
+        self.points = self._points()
+        self.by_name = {p.name: p for p in self.points}
+
+    def _points(self):
+        other_keys = [k for k in GRID_KEYS if k in self.grid and k != "amplitude"]
+        amplitudes = sorted(self.grid["amplitude"])
+        points = []
+        for combo in itertools.product(*[self.grid[k] for k in other_keys], self.seeds):
+            line = dict(zip(other_keys, combo[:-1]))
+            seed = combo[-1]
+
+            def make(a, protocol, source=""):
+                values = {"amplitude": a, **line, "seed": seed}
+                name = "_".join(["A" + fmt(a)] + ["%s%s" % (k[:3], fmt(v)) for k, v in line.items()] +
+                                ["s" + str(seed), protocol])
+                return Point(name, protocol, values, source)
+
+            random = {a: make(a, "random") for a in amplitudes}
+            if "random" in self.protocols:
+                points += random.values()
+            if "anneal" in self.protocols:
+                above = random[amplitudes[-1]].name if "random" in self.protocols else ""
+                chain = amplitudes[:-1] if "random" in self.protocols else amplitudes
+                for a in reversed(chain):
+                    p = make(a, "anneal", above)
+                    points.append(p)
+                    above = p.name
+            if "swap" in self.protocols:
+                for i, a in enumerate(amplitudes):
+                    partner = amplitudes[len(amplitudes) - 1 - i]
+                    if partner != a:
+                        points.append(make(a, "swap", random[partner].name))
+        for p in points:
+            p.overrides = self._overrides(p)
+        return points
+
+    def _overrides(self, p):
+        sets = {GRID_KEYS[k]: v for k, v in p.values.items() if k in GRID_KEYS}
+        sets["init.seed"] = p.values["seed"]
+        sets.update(self.overrides)
+        sets.update(self.protocol_overrides[p.protocol])
+        if p.source:
+            sets.update({"init.mode": "file", "init.from": "runs/%s.h5" % p.source, "init.frame": -1})
+        else:
+            sets["init.mode"] = "random"
+        return ["%s=%s" % (k, toml_value(v)) for k, v in sets.items()]
+
+    def classify_args(self):
+        args = ["--last", str(self.classify.get("last", 20))]
+        if "thresholds" in self.classify:
+            args += ["--thresholds", str((self.path.parent / self.classify["thresholds"]).resolve())]
+        for t in self.classify.get("threshold", []):
+            args += ["--threshold", t]
+        return args
