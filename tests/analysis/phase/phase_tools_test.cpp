@@ -1,6 +1,7 @@
 // Thresholds files, the energy-scale map, the boundary fit and the
 // phase-diagram table.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -24,7 +25,9 @@ namespace granvdw {
 namespace {
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("granvdw_phase_" + name)).string();
+  return (std::filesystem::temp_directory_path() /
+          ("granvdw_phase_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

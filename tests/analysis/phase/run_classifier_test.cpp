@@ -4,6 +4,7 @@
 #include "phase/run_classifier.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,10 @@ namespace {
 constexpr double kD = 70e-6;
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("granvdw_run_classifier_" + name)).string();
+  // Per process: CTest runs each test of this file as its own process, in parallel.
+  return (std::filesystem::temp_directory_path() /
+          ("granvdw_run_classifier_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 // One frame as an H5MD file of "another program": no configuration, no
