@@ -11,6 +11,7 @@
 #include <initializer_list>
 
 #include "frame.hpp"
+#include "granvdw/neighbor_list.hpp"
 
 namespace granvdw::lattice {
 
@@ -90,3 +91,12 @@ inline Frame icosahedron(double d) {
 }
 
 }  // namespace granvdw::lattice
+
+namespace granvdw {
+// The shared neighbour list of a frame within rc (full list, as the analyzer uses it).
+inline NeighborList neighbors(const Frame& f, double rc) {
+  NeighborList nl;
+  build_neighbor_list(f.x, f.y, f.z, f.box, rc, nl);
+  return nl;
+}
+}  // namespace granvdw

@@ -21,12 +21,6 @@ namespace {
 
 constexpr double kD = 70e-6;
 
-NeighborList neighbors(const Frame& f, double rc) {
-  NeighborList nl;
-  build_neighbor_list(f.x, f.y, f.z, f.box, rc, nl);
-  return nl;
-}
-
 NeighborList from_edges(std::size_t n, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
   std::vector<std::vector<std::uint32_t>> rows(n);
   for (auto [a, b] : edges) {

@@ -19,12 +19,6 @@ namespace {
 
 constexpr double kD = 70e-6;
 
-NeighborList neighbors(const Frame& f, double rc) {
-  NeighborList nl;
-  build_neighbor_list(f.x, f.y, f.z, f.box, rc, nl);
-  return nl;
-}
-
 // In a perfect crystal every bond joins two identical q_6m (hcp's two layers
 // differ by a rotation that leaves q_6m unchanged), so d_6 = 1 on every bond
 // between bulk particles.

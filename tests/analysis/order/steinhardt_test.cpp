@@ -23,12 +23,6 @@ namespace {
 
 constexpr double kD = 70e-6;
 
-NeighborList neighbors(const Frame& f, double rc) {
-  NeighborList nl;
-  build_neighbor_list(f.x, f.y, f.z, f.box, rc, nl);
-  return nl;
-}
-
 std::vector<std::uint8_t> with_count(const NeighborList& nl, std::size_t z) {
   std::vector<std::uint8_t> mask(nl.size());
   for (std::size_t i = 0; i < nl.size(); ++i) mask[i] = nl.count(i) == z;

@@ -266,5 +266,91 @@ TEST(VoronoiThreads, OneAndTwoThreadsAgreeExactly) {
   EXPECT_EQ(one.margin(), two.margin());
 }
 
+// A crystalline plug across the box (fcc, jittered so that no five sites are
+// cospherical) in a dilute gas: cells of very different sizes side by side,
+// those of the gas reaching across several narrow slabs.
+Frame plug_in_gas() {
+  Frame f;
+  f.diameter = kD;
+  f.step = 9;
+  f.box = {40 * kD, 10 * kD, 0.3 * kD, 9.3 * kD};
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double a = 1.01 * std::numbers::sqrt2 * kD, x0 = 14 * kD;
+  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j)
+      for (int k = 0; k < 6; ++k)
+        for (const auto& b : basis) {
+          const double z = f.box.zlo + 0.55 * kD + (k + b[2]) * a;
+          if (z > f.box.zhi - 0.55 * kD) continue;
+          f.x.push_back(x0 + (i + b[0]) * a + 0.02 * kD * (u(rng) - 0.5));
+          f.y.push_back((j + b[1]) * a + 0.02 * kD * (u(rng) - 0.5));
+          f.z.push_back(z + 0.02 * kD * (u(rng) - 0.5));
+        }
+  const std::size_t plug = f.size();
+  while (f.size() < plug + 250) {
+    const double x = Box::wrap(x0 + 7 * a + kD + u(rng) * (f.box.lx - 7 * a - 2 * kD), f.box.lx);
+    const double y = u(rng) * f.box.ly;
+    const double z = f.box.zlo + 0.5 * kD + u(rng) * (f.box.lz() - kD);
+    bool free = true;
+    for (std::size_t j = 0; j < f.size() && free; ++j) {
+      double dx = x - f.x[j], dy = y - f.y[j];
+      f.box.minimum_image(dx, dy);
+      free = dx * dx + dy * dy + (z - f.z[j]) * (z - f.z[j]) >= kD * kD;
+    }
+    if (free) f.x.push_back(x), f.y.push_back(y), f.z.push_back(z);
+  }
+  return f;
+}
+
+TEST(VoronoiSlabs, CellsDoNotDependOnTheSlabs) {
+  const Frame f = plug_in_gas();
+  constexpr std::size_t kSlabs = 9;  // 4.4 d wide, narrower than the gas cells
+  VoronoiVolumes one, many, chosen;
+  one.set_slabs(1);
+  many.set_slabs(kSlabs);
+  one.compute(f);
+  many.compute(f);
+  chosen.compute(f);
+  ASSERT_EQ(many.volume().size(), f.size());
+  ASSERT_EQ(chosen.volume().size(), f.size());
+  // Bit for bit: each cell is rounded the same in every triangulation.
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    ASSERT_EQ(many.volume()[i], one.volume()[i]) << "particle " << i;
+    ASSERT_EQ(chosen.volume()[i], one.volume()[i]) << "particle " << i;
+  }
+  EXPECT_NEAR(many.total_volume() / f.box.volume(), 1, 1e-9);
+
+  // The cells of the particles next to each face between slabs, and of the
+  // largest gas cell, against the brute-force cells.
+  std::vector<std::size_t> picks{static_cast<std::size_t>(
+      std::max_element(many.volume().begin(), many.volume().end()) - many.volume().begin())};
+  for (std::size_t s = 0; s < kSlabs; ++s) {
+    const double face = f.box.lx * static_cast<double>(s) / kSlabs;
+    const auto distance = [&](std::size_t i) {
+      double dx = f.x[i] - face, dy = 0;
+      f.box.minimum_image(dx, dy);
+      return std::abs(dx);
+    };
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < f.size(); ++i)
+      if (distance(i) < distance(nearest)) nearest = i;
+    picks.push_back(nearest);
+  }
+  for (std::size_t i : picks) {
+    const double reference = test::brute_force_cell_volume(f, i, ZBoundary::walls);
+    EXPECT_NEAR(many.volume()[i] / reference, 1, 1e-9) << "particle " << i;
+  }
+
+  const int threads = omp_get_max_threads();
+  VoronoiVolumes two;
+  two.set_slabs(kSlabs);
+  omp_set_num_threads(2);
+  two.compute(f);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(two.volume(), many.volume());
+}
+
 }  // namespace
 }  // namespace granvdw
