@@ -67,11 +67,11 @@ void append_row(hid_t parent, const std::string& path, hid_t memtype, const void
   if (H5Dwrite(d, memtype, mspace, fspace, H5P_DEFAULT, data) < 0) fail(path, "write failed");
 }
 
-void append_element(hid_t parent, const std::string& name, std::int64_t step, double time, hid_t memtype,
-                    const void* value) {
-  // Value first, step last: a reader trusts the shortest of the three, so a
-  // row is visible only once it is complete.
-  append_row(parent, name + "/value", memtype, value);
+// A row becomes visible to readers when its step is written: values first,
+// flushed to the file, then time and step. HDF5 may write cached metadata to
+// disk at any moment, so without the flush in between a killed run could
+// leave a step pointing at an unwritten (NaN) row.
+void append_stamp(hid_t parent, const std::string& name, std::int64_t step, double time) {
   append_row(parent, name + "/time", H5T_NATIVE_DOUBLE, &time);
   append_row(parent, name + "/step", H5T_NATIVE_INT64, &step);
 }
@@ -183,24 +183,27 @@ void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, co
                              double zlo, double zhi) {
   const std::size_t n = layout_.n;
   Id all(H5Gopen2(file_, "particles/all", H5P_DEFAULT));
-  std::vector<double> buf(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    buf[3 * i] = x[i];
-    buf[3 * i + 1] = y[i];
-    buf[3 * i + 2] = z[i];
-  }
-  append_element(all, "position", step, time, H5T_NATIVE_DOUBLE, buf.data());
-  if (layout_.velocities) {
-    for (std::size_t i = 0; i < n; ++i) {
-      buf[3 * i] = vx[i];
-      buf[3 * i + 1] = vy[i];
-      buf[3 * i + 2] = vz[i];
-    }
-    append_element(all, "velocity", step, time, H5T_NATIVE_DOUBLE, buf.data());
-  }
   Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
+  std::vector<double> buf(3 * n);
+  auto interleave = [&](const double* a, const double* b, const double* c) {
+    for (std::size_t i = 0; i < n; ++i) {
+      buf[3 * i] = a[i];
+      buf[3 * i + 1] = b[i];
+      buf[3 * i + 2] = c[i];
+    }
+  };
+  interleave(x, y, z);
+  append_row(all, "position/value", H5T_NATIVE_DOUBLE, buf.data());
+  if (layout_.velocities) {
+    interleave(vx, vy, vz);
+    append_row(all, "velocity/value", H5T_NATIVE_DOUBLE, buf.data());
+  }
   const double walls[2] = {zlo, zhi};
-  append_element(obs, "wall_position", step, time, H5T_NATIVE_DOUBLE, walls);
+  append_row(obs, "wall_position/value", H5T_NATIVE_DOUBLE, walls);
+  flush();
+  append_stamp(all, "position", step, time);
+  if (layout_.velocities) append_stamp(all, "velocity", step, time);
+  append_stamp(obs, "wall_position", step, time);
   flush();
 }
 
@@ -208,9 +211,11 @@ void H5mdWriter::write_observables(std::int64_t step, double time, const std::ve
   Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
   std::size_t k = 0;
   for (const auto& s : layout_.observables) {
-    append_element(obs, s.name, step, time, H5T_NATIVE_DOUBLE, values.data() + k);
+    append_row(obs, s.name + "/value", H5T_NATIVE_DOUBLE, values.data() + k);
     k += static_cast<std::size_t>(s.width);
   }
+  flush();
+  for (const auto& s : layout_.observables) append_stamp(obs, s.name, step, time);
 }
 
 void H5mdWriter::flush() { H5Fflush(file_, H5F_SCOPE_GLOBAL); }
