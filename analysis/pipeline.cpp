@@ -24,10 +24,6 @@ void FrameAnalysis::compute(const Frame& frame) {
   connection_.compute(order_, neighbors_);
   clusters_.compute(connection_.solid(), neighbors_);
   voronoi_.compute(frame);
-  // Consecutive frames of a run need similar ghost margins; starting from the
-  // last one spares most frames the widening passes, and the volumes do not
-  // depend on the margin (only on the ghosts being sufficient).
-  voronoi_.set_start_margin(voronoi_.margin());
 }
 
 }  // namespace granvdw

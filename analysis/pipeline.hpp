@@ -29,9 +29,8 @@ class FrameAnalysis {
   explicit FrameAnalysis(const AnalysisSettings& settings = {});
 
   // Throws granvdw::Error for a frame without a positive diameter or one the
-  // parts reject (coincident particles, a particle outside the walls). Reuse
-  // one FrameAnalysis for the frames of a run: each starts its Voronoi ghost
-  // margin where the previous one ended, which saves time, not changes results.
+  // parts reject (coincident particles, a particle outside the walls). One
+  // FrameAnalysis serves all frames of a run; no result depends on earlier frames.
   void compute(const Frame& frame);
 
   const AnalysisSettings& settings() const { return settings_; }

@@ -1,17 +1,33 @@
-// Voronoi volumes from the dual of a CGAL Delaunay triangulation of the
-// particles and their ghosts: the face between particles i and j is the
-// polygon of the circumcentres of the Delaunay cells around the edge (i, j),
-// and V_i is the sum of the pyramids from particle i over its faces.
+// Voronoi volumes from the dual of CGAL Delaunay triangulations of the
+// particles and their ghosts. V_i is a sum of orthoschemes: for each Delaunay
+// cell around particle i and each ordered pair (j, k) of its other vertices,
+// the simplex from x_i to the feet of the perpendiculars from x_i on the
+// Voronoi face (i, j) and on the Voronoi edge (i, j, k), and on to the
+// Voronoi vertex of the cell. Signed by the orientation of the cell's vertices
+// in that order, the orthoschemes add up to the cell even where a Delaunay
+// cell misses its own circumcentre.
 //
-// Why the cells come out right: a cell built from only part of the ideal point
-// set (all periodic images, plus the mirror images across both walls, which
-// clip the cells exactly at the wall planes) contains the true cell. A further
-// point cuts it only if it is closer than particle i to one of the cell's
-// vertices, i.e. lies inside the circumsphere of a Delaunay cell around i
-// (each inside the ball of radius 2 R_i, R_i the farthest vertex). Once the
-// ghosts cover all those spheres the cell is exact; otherwise the margin grows
-// and the frame is redone. Cells only shrink as ghosts are added, so the
-// margin measured on a failed pass is enough for the next.
+// Why the cells come out right: the ideal point set is every particle with
+// its periodic images and its mirror images across both walls (which clip the
+// cells exactly at the wall planes). A cell built from only part of it
+// contains the true cell. A further point cuts it only if it is closer than
+// particle i to one of the cell's vertices v, i.e. lies in the ball
+// B(v, |v - x_i|), the circumsphere of a Delaunay cell around i. Each slab
+// triangulates its particles with the ideal points within a ghost margin, then
+// inserts the missing ideal points inside those spheres (1 % wider, for the
+// rounding of the circumcentres). That leaves a cell exact: being in the
+// widened ball of v is a concave condition on v, so the balls of the vertices
+// cover those of every point of the cell, and the smaller cells after the
+// insertion have their balls inside the old ones. A cell that is unbounded, or
+// whose ball reaches beyond the images held, asks for a wider margin instead,
+// and so do more missing points than the slab holds (cells cut off by a thin
+// ghost layer reach grossly too far).
+//
+// Every site carries a key that names its particle and image; each Delaunay
+// cell's share of a volume is computed from its vertices in key order, and the
+// shares add up exactly in fixed point. A cell therefore comes out the same,
+// bit for bit, from every triangulation that holds it exactly: the volumes
+// depend neither on the slabs nor on the margin nor on the threads.
 #include "voronoi/voronoi.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -24,8 +40,10 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <exception>
 #include <iomanip>
-#include <limits>
+#include <iterator>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -39,45 +57,72 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
 // --- The tessellation seam --------------------------------------------------
 // Only this block knows that the cells are plain Voronoi cells. A radical
 // (power) tessellation of polydisperse packings replaces it with
 // CGAL::Regular_triangulation_3 over Kernel::Weighted_point_3 (weight =
 // radius^2) on the Regular_triangulation_{vertex,cell}_base_3 bases, a site()
-// that takes the radius, and the weighted circumcentre (power centre) as
-// dual_vertex(); margin_needed() would then widen each circumsphere to the
-// reach of the heaviest site. The assembly below measures each pyramid's
-// height from its own particle to the face rather than assuming that the face
-// bisects the edge, so it serves both diagrams unchanged.
+// that takes the radius, power centres in place of circumcentres in ball(),
+// face_foot() and edge_foot(), and balls widened to the reach of the heaviest
+// site. The orthoschemes below need nothing else, and their signs allow for a
+// particle outside its own power cell.
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-// Vertex info: index into the site list, real particles first.
+// Where a further site would cut the Voronoi cells of a Delaunay cell's
+// vertices: its circumsphere, 1 % wider. The centre is the cell's dual
+// (Voronoi) vertex; a radius of 0 marks a cell not yet measured.
+struct Ball {
+  Vec3 centre{};
+  double radius = 0;
+};
+// Vertex info: the site's key (see IdealPoints).
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, Kernel>;
-// Cell info: its dual (Voronoi) vertex, computed once per frame.
 using CellBase = CGAL::Triangulation_cell_base_with_info_3<
-    Vec3, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+    Ball, Kernel, CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
 using Triangulation = CGAL::Delaunay_triangulation_3<
     Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
 using Site = Triangulation::Point;
 
-Site site(double x, double y, double z) { return {x, y, z}; }
+Site site(const Vec3& p) { return {p[0], p[1], p[2]}; }
 
-Vec3 position(Triangulation::Vertex_handle v) {
-  const Site& p = v->point();
-  return {p.x(), p.y(), p.z()};
+Vec3 vec(const Site& p) { return {p.x(), p.y(), p.z()}; }
+
+// The vertices of c in key order, so that rounding does not depend on how
+// CGAL happened to number them.
+std::array<int, 4> key_order(Triangulation::Cell_handle c) {
+  std::array<int, 4> order{0, 1, 2, 3};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return c->vertex(a)->info() < c->vertex(b)->info(); });
+  return order;
 }
 
 // Double arithmetic is enough, slivers included: the circumcentre of a nearly
 // flat, nearly cocircular cell is misplaced along the axis of its circle, but
-// the neighbouring vertices of every face through it lie on that axis too, and
-// the face normals are perpendicular to it, so areas and heights do not change.
-Vec3 dual_vertex(Triangulation::Cell_handle c) {
-  // In site order, so that rounding does not depend on how CGAL happened to
-  // number the vertices of the cell.
-  std::array<Triangulation::Vertex_handle, 4> v{c->vertex(0), c->vertex(1), c->vertex(2),
-                                                c->vertex(3)};
-  std::sort(v.begin(), v.end(), [](auto a, auto b) { return a->info() < b->info(); });
-  const Site o = CGAL::circumcenter(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point());
-  return {o.x(), o.y(), o.z()};
+// that axis holds the feet on the Voronoi edges of all the cell's facets, so
+// the two orthoschemes of each Voronoi face that end at the misplaced vertex
+// change by equal and opposite amounts. (The 1 % covers the ball's shift.)
+Ball ball(Triangulation::Cell_handle c) {
+  const std::array<int, 4> o = key_order(c);
+  const Vec3 centre = vec(CGAL::circumcenter(c->vertex(o[0])->point(), c->vertex(o[1])->point(),
+                                             c->vertex(o[2])->point(), c->vertex(o[3])->point()));
+  double radius = 0;
+  for (int m = 0; m < 4; ++m) {
+    const Vec3 d = sub(vec(c->vertex(m)->point()), centre);
+    radius = std::max(radius, std::sqrt(dot(d, d)));
+  }
+  return {centre, 1.01 * radius};
+}
+
+// The feet of the perpendiculars from the sites on the Voronoi face between
+// two of them and on the Voronoi edge of three (sites in key order).
+Vec3 face_foot(const Site& a, const Site& b) { return vec(CGAL::midpoint(a, b)); }
+Vec3 edge_foot(const Site& a, const Site& b, const Site& c) {
+  return vec(CGAL::circumcenter(a, b, c));
 }
 // -----------------------------------------------------------------------------
 
@@ -85,185 +130,295 @@ struct Positions {
   std::vector<double> x, y, z;
 };
 
-// The real particles (site i = particle i), then each periodic image and wall
-// mirror image that lies within `margin` of the box. margin <= lx, ly (and lz
-// when periodic in z), so one image on each side is enough.
-std::vector<std::pair<Site, std::size_t>> sites(const Positions& r, const Box& box, ZBoundary zb,
-                                                double margin) {
-  const std::size_t n = r.x.size();
-  std::vector<std::pair<Site, std::size_t>> out;
-  out.reserve(4 * n);
-  for (std::size_t i = 0; i < n; ++i) out.emplace_back(site(r.x[i], r.y[i], r.z[i]), i);
+// The ideal point set, on a grid of the particles for box queries. Each
+// particle has 27 images: k = 0 (itself), 1, 2 per axis, in x and y shifted by
+// +L and -L, in z mirrored across zlo and zhi (walls) or shifted by +lz, -lz.
+// A site's key is image * n + particle, image = kx + 3 ky + 9 kz, so the
+// particles themselves have keys below n.
+class IdealPoints {
+ public:
+  IdealPoints(const Positions& r, const Box& box, ZBoundary zb, double cell)
+      : r_(r), box_(box), walls_(zb == ZBoundary::walls), n_(r.x.size()) {
+    for (int d = 0; d < 3; ++d) {
+      cells_[d] = std::max(1, static_cast<int>(length_[d] / cell));
+      cell_[d] = length_[d] / cells_[d];
+    }
+    std::vector<std::size_t> cell_of_particle(n_);
+    start_.assign(static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2] + 1, 0);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const Vec3 p{r.x[i], r.y[i], r.z[i]};
+      std::array<int, 3> c{};
+      for (int d = 0; d < 3; ++d) c[d] = std::clamp(index(d, p[d]), 0, cells_[d] - 1);
+      cell_of_particle[i] = flat(c[0], c[1], c[2]);
+      ++start_[cell_of_particle[i] + 1];
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    particle_.resize(n_);
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n_; ++i) particle_[fill[cell_of_particle[i]]++] = i;
+  }
 
-  const auto inside = [margin](double u, double lo, double hi) {
-    return u >= lo - margin && u <= hi + margin;
+  std::size_t particles() const { return n_; }
+  const Box& box() const { return box_; }
+
+  Vec3 position(std::size_t key) const {
+    const std::size_t i = key % n_, image = key / n_;
+    return {map(0, image % 3, r_.x[i]), map(1, image / 3 % 3, r_.y[i]), map(2, image / 9, r_.z[i])};
+  }
+
+  // Whether the images hold every ideal point in [lo, hi]: one box length
+  // beyond the box in the periodic directions (beyond one wall height there
+  // are no ideal points).
+  bool holds(const Vec3& lo, const Vec3& hi) const {
+    for (int d = 0; d < 3; ++d)
+      if (!(walls_ && d == 2) &&
+          (lo[d] < origin_[d] - length_[d] || hi[d] > origin_[d] + 2 * length_[d]))
+        return false;
+    return true;
+  }
+
+  // f(key, position) for every ideal point in the box [lo, hi].
+  template <class F>
+  void for_each_in(const Vec3& lo, const Vec3& hi, F&& f) const {
+    for (std::size_t image = 0; image < 27; ++image) {
+      const std::array<std::size_t, 3> k{image % 3, image / 3 % 3, image / 9};
+      // The grid cells whose particles this image could carry into [lo, hi]
+      // (a little wider, for the rounding of the preimage).
+      std::array<int, 3> first{}, last{};
+      bool any = true;
+      for (int d = 0; d < 3 && any; ++d) {
+        const auto [l, h] = preimage(d, k[d], lo[d], hi[d]);
+        const double slack = 1e-9 * (std::abs(origin_[d]) + length_[d]);
+        first[d] = std::max(0, index(d, l - slack));
+        last[d] = std::min(cells_[d] - 1, index(d, h + slack));
+        any = first[d] <= last[d];
+      }
+      if (!any) continue;
+      for (int cz = first[2]; cz <= last[2]; ++cz)
+        for (int cy = first[1]; cy <= last[1]; ++cy)
+          for (int cx = first[0]; cx <= last[0]; ++cx) {
+            const std::size_t c = flat(cx, cy, cz);
+            for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) {
+              const std::size_t key = image * n_ + particle_[m];
+              const Vec3 p = position(key);
+              if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] &&
+                  p[2] >= lo[2] && p[2] <= hi[2])
+                f(key, p);
+            }
+          }
+    }
+  }
+
+ private:
+  double map(int d, std::size_t k, double u) const {
+    if (k == 0) return u;
+    if (walls_ && d == 2) return 2 * (k == 1 ? box_.zlo : box_.zhi) - u;
+    return k == 1 ? u + length_[d] : u - length_[d];
+  }
+  // The coordinates u whose image k lies in [l, h].
+  std::pair<double, double> preimage(int d, std::size_t k, double l, double h) const {
+    if (k == 0) return {l, h};
+    if (walls_ && d == 2) {
+      const double w = 2 * (k == 1 ? box_.zlo : box_.zhi);
+      return {w - h, w - l};
+    }
+    const double shift = k == 1 ? length_[d] : -length_[d];
+    return {l - shift, h - shift};
+  }
+  int index(int d, double u) const {
+    const double c = std::floor((u - origin_[d]) / cell_[d]);
+    return static_cast<int>(std::clamp(c, -2.0, cells_[d] + 1.0));
+  }
+  std::size_t flat(int cx, int cy, int cz) const {
+    return (static_cast<std::size_t>(cz) * cells_[1] + cy) * cells_[0] + cx;
+  }
+
+  const Positions& r_;
+  Box box_;
+  bool walls_;
+  std::size_t n_;
+  Vec3 origin_{0, 0, box_.zlo}, length_{box_.lx, box_.ly, box_.lz()};
+  std::array<int, 3> cells_{};
+  Vec3 cell_{};
+  std::vector<std::size_t> start_, particle_;  // the particles of each grid cell
+};
+
+// A range of x and the particles in it.
+struct Slab {
+  std::size_t index;
+  double x0, x1;
+  std::vector<std::size_t> particles;
+};
+
+// Volumes add up as 128-bit fixed-point numbers, exactly, so that the order
+// in which a triangulation lists the cells around a particle does not matter.
+__extension__ typedef __int128 Fixed;
+
+// Fixed-point units of 2^-shift m^3, shift = 90 - log2(box volume): shares of
+// a cell far below one part in 10^20 are lost, sums stay far below 2^127.
+class FixedVolume {
+ public:
+  explicit FixedVolume(double box_volume) : shift_(90 - std::ilogb(box_volume)) {}
+  Fixed to_fixed(double v) const { return static_cast<Fixed>(std::ldexp(v, shift_)); }
+  double to_double(Fixed v) const { return std::ldexp(static_cast<double>(v), -shift_); }
+
+ private:
+  int shift_;
+};
+
+// Adds the shares of c in the Voronoi cells of its own vertices to `sum`.
+template <class Own>
+void add_orthoschemes(Triangulation::Cell_handle c, Own own, const FixedVolume& fixed,
+                      std::vector<Fixed>& sum) {
+  const std::array<int, 4> o = key_order(c);
+  std::array<const Site*, 4> p{};
+  for (int m = 0; m < 4; ++m) p[m] = &c->vertex(o[m])->point();
+  std::array<Vec3, 4> edge;  // the foot on the Voronoi edge of the facet opposite m
+  for (int m = 0; m < 4; ++m) {
+    std::array<const Site*, 3> f{};
+    for (int k = 0, q = 0; k < 4; ++k)
+      if (k != m) f[q++] = p[k];
+    edge[m] = edge_foot(*f[0], *f[1], *f[2]);
+  }
+  // The sign of a vertex order (CGAL's own is positively oriented).
+  const auto parity = [](std::array<int, 4> q) {
+    int odd = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) odd ^= q[a] > q[b];
+    return odd ? -1.0 : 1.0;
   };
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::array<double, 3> zs =
-        zb == ZBoundary::walls
-            ? std::array{r.z[i], 2 * box.zlo - r.z[i], 2 * box.zhi - r.z[i]}
-            : std::array{r.z[i], r.z[i] - box.lz(), r.z[i] + box.lz()};
-    for (int a = -1; a <= 1; ++a) {
-      const double x = r.x[i] + a * box.lx;
-      if (!inside(x, 0, box.lx)) continue;
-      for (int b = -1; b <= 1; ++b) {
-        const double y = r.y[i] + b * box.ly;
-        if (!inside(y, 0, box.ly)) continue;
-        for (std::size_t k = 0; k < zs.size(); ++k) {
-          if ((a == 0 && b == 0 && k == 0) || !inside(zs[k], box.zlo, box.zhi)) continue;
-          out.emplace_back(site(x, y, zs[k]), out.size());
-        }
+  const double sign = parity(o);
+  const Vec3& vertex = c->info().centre;
+  for (int i = 0; i < 4; ++i) {
+    const Triangulation::Vertex_handle v = c->vertex(o[i]);
+    if (!own(v)) continue;
+    const Vec3 xi = vec(*p[i]);
+    const Vec3 to_vertex = sub(vertex, xi);
+    double share = 0;
+    for (int j = 0; j < 4; ++j) {
+      if (j == i) continue;
+      const Vec3 to_face = sub(face_foot(*p[std::min(i, j)], *p[std::max(i, j)]), xi);
+      for (int k = 0; k < 4; ++k) {
+        if (k == i || k == j) continue;
+        const int l = 6 - i - j - k;
+        share += parity({i, j, k, l}) * dot(to_face, cross(sub(edge[l], xi), to_vertex));
       }
     }
+    sum[v->info()] += fixed.to_fixed(sign * share / 6);
   }
-  return out;
 }
 
-// A Delaunay edge with its end sites in increasing order. (CGAL's own edge
-// iterator, and the cell an Edge starts from, follow cell addresses, which
-// differ from run to run.)
-struct SiteEdge {
-  Triangulation::Vertex_handle i, j;
-  Triangulation::Cell_handle cell;  // any cell around the edge
-};
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-// The pyramids from sites i and j over their common face, the polygon of the
-// dual vertices of the cells around the edge.
-std::pair<double, double> pyramids(const Triangulation& t, const SiteEdge& e) {
-  // The polygon starts at the cell whose two other sites come first, so that
-  // its rounding is the same in every run.
-  const auto others = [&](Triangulation::Cell_handle c) {
-    std::array<std::size_t, 2> key{};
-    std::size_t k = 0;
-    for (int m = 0; m < 4; ++m)
-      if (c->vertex(m) != e.i && c->vertex(m) != e.j) key[k++] = c->vertex(m)->info();
-    return std::pair(std::min(key[0], key[1]), std::max(key[0], key[1]));
-  };
-  auto cell = t.incident_cells(e.cell, e.cell->index(e.i), e.cell->index(e.j));
-  Triangulation::Cell_handle start = cell;
-  auto first_key = others(start);
-  const auto end = cell;
-  while (++cell != end)
-    if (const auto key = others(cell); key < first_key) start = cell, first_key = key;
-
-  Vec3 first{}, previous{}, area2{}, centroid{};
-  std::size_t count = 0;
-  cell = t.incident_cells(start, start->index(e.i), start->index(e.j));
-  do {
-    const Vec3& v = Triangulation::Cell_handle(cell)->info();
-    if (count == 0) first = v;
-    if (count >= 2) {
-      const Vec3 w = cross(sub(previous, first), sub(v, first));
-      for (int k = 0; k < 3; ++k) area2[k] += w[k];
-    }
-    for (int k = 0; k < 3; ++k) centroid[k] += v[k];
-    previous = v;
-    ++count;
-  } while (Triangulation::Cell_handle(++cell) != start);
-  for (double& u : centroid) u /= static_cast<double>(count);
-
-  const Vec3 pi = position(e.i), pj = position(e.j);
-  const Vec3 rij = sub(pj, pi);
-  const double len = std::sqrt(dot(rij, rij));
-  const Vec3 normal{rij[0] / len, rij[1] / len, rij[2] / len};
-  // The circulator turns consistently around the edge, so the projected area
-  // has one sign; heights are signed (a power cell may miss its generator).
-  const double area = 0.5 * std::abs(dot(normal, area2));
-  return {area * dot(normal, sub(centroid, pi)) / 3, area * dot(normal, sub(pj, centroid)) / 3};
-}
-
-// How far beyond the box the ghosts must reach so that every point of the
-// ideal set inside the circumsphere of cell c is a site. For walls the ideal
-// set ends one slab height beyond each wall, so lz is always enough in z.
-double margin_needed(Triangulation::Cell_handle c, const Box& box, ZBoundary zb) {
-  const Vec3& o = c->info();
-  double radius = 0;
-  for (int m = 0; m < 4; ++m) {
-    const Vec3 d = sub(position(c->vertex(m)), o);
-    radius = std::max(radius, std::sqrt(dot(d, d)));
-  }
-  double z = std::max(radius - (o[2] - box.zlo), o[2] + radius - box.zhi);
+// How far beyond the slab the ball reaches (not counting z beyond one wall
+// height, where walls leave no ideal points).
+double beyond(const Slab& slab, const Box& box, ZBoundary zb, const Ball& b) {
+  const Vec3& o = b.centre;
+  const double r = b.radius;
+  double z = std::max(box.zlo - (o[2] - r), o[2] + r - box.zhi);
   if (zb == ZBoundary::walls) z = std::min(z, box.lz());
-  return std::max(
-      {radius - o[0], o[0] + radius - box.lx, radius - o[1], o[1] + radius - box.ly, z});
+  return std::max({slab.x0 - (o[0] - r), o[0] + r - slab.x1, r - o[1], o[1] + r - box.ly, z});
 }
 
-struct Tessellation {
-  std::vector<double> volume;  // per real particle; empty unless exact
-  // The smallest margin that this tessellation proves sufficient; infinite
-  // when a real cell is unbounded.
-  double needed_margin = 0;
+struct Attempt {
+  bool done = false;  // false: the margin has to grow
+  double reach = 0;   // how far beyond the slab the ghosts had to be complete
 };
 
-Tessellation tessellate(const Positions& r, const Box& box, ZBoundary zb, double margin,
-                        const std::string& where) {
-  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
-  const std::size_t n = r.x.size();
-  const auto points = sites(r, box, zb, margin);
+// Adds the volumes of the slab's particles to `volume`, from its particles
+// and the ideal points within `margin` of it, completed as the cells require.
+Attempt tessellate(const IdealPoints& ideal, ZBoundary zb, const Slab& slab,
+                   const std::vector<std::size_t>& slab_of, double margin, double max_margin,
+                   const FixedVolume& fixed, std::vector<Fixed>& volume, const std::string& where) {
+  const std::size_t n = ideal.particles();
+  const Box& box = ideal.box();
+  const Vec3 lo{slab.x0 - margin, -margin, box.zlo - margin};
+  const Vec3 hi{slab.x1 + margin, box.ly + margin, box.zhi + margin};
+  std::vector<std::uint32_t> held(n, 0);  // per particle, a bit per image held
+  std::vector<std::pair<Site, std::size_t>> sites;
+  const auto add = [&](std::size_t key, const Vec3& p) {
+    held[key % n] |= std::uint32_t{1} << (key / n);
+    sites.emplace_back(site(p), key);
+  };
+  ideal.for_each_in(lo, hi, add);
   // The range constructor sorts the sites along a space-filling curve first.
-  const Triangulation t(points.begin(), points.end());
-  if (t.number_of_vertices() != points.size())
+  Triangulation t(sites.begin(), sites.end());
+  const auto coincide = [&] {
     fail(where, "two particles (or a particle and a periodic image) coincide");
-  if (t.dimension() < 3) return {{}, kUnbounded};
+  };
+  if (t.number_of_vertices() != sites.size()) coincide();
+  if (t.dimension() < 3) return {};
 
-  const auto real = [n](Triangulation::Vertex_handle v) { return v->info() < n; };
+  const auto own = [&](Triangulation::Vertex_handle v) {
+    return v->info() < n && slab_of[v->info()] == slab.index;
+  };
   std::vector<Triangulation::Vertex_handle> hull;
   t.adjacent_vertices(t.infinite_vertex(), std::back_inserter(hull));
-  if (std::any_of(hull.begin(), hull.end(), real)) return {{}, kUnbounded};
+  if (std::any_of(hull.begin(), hull.end(), own)) return {};
 
-  // A real cell is exact when the circumspheres of all Delaunay cells around
-  // its particle (the balls in which a further site would cut it) hold no
-  // missing point of the ideal set.
-  std::vector<Triangulation::Cell_handle> cells;
-  for (const auto c : t.finite_cell_handles())
-    if (real(c->vertex(0)) || real(c->vertex(1)) || real(c->vertex(2)) || real(c->vertex(3)))
-      cells.push_back(c);
-  std::vector<double> need(cells.size());
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    cells[k]->info() = dual_vertex(cells[k]);
-    need[k] = margin_needed(cells[k], box, zb);
-  }
-  Tessellation out;
-  out.needed_margin = *std::max_element(need.begin(), need.end());
-  if (out.needed_margin > margin) return out;
-
-  // Each edge once, from its lower real end, in site order.
-  std::vector<Triangulation::Vertex_handle> particle(n);
-  for (const auto v : t.finite_vertex_handles())
-    if (real(v)) particle[v->info()] = v;
-  std::vector<SiteEdge> edges;
-  std::vector<Triangulation::Edge> around;
-  for (std::size_t i = 0; i < n; ++i) {
-    around.clear();
-    t.finite_incident_edges(particle[i], std::back_inserter(around));
-    const std::size_t first = edges.size();
-    for (const auto& e : around) {
-      auto j = e.first->vertex(e.second);
-      if (j == particle[i]) j = e.first->vertex(e.third);
-      if (j->info() > i) edges.push_back({particle[i], j, e.first});
+  // Until no ball around the slab's particles misses a point; the cells that
+  // an insertion leaves keep their measure.
+  for (;;) {
+    sites.clear();
+    for (const auto c : t.finite_cell_handles()) {
+      if (c->info().radius > 0 ||
+          !(own(c->vertex(0)) || own(c->vertex(1)) || own(c->vertex(2)) || own(c->vertex(3))))
+        continue;
+      const Ball b = c->info() = ball(c);
+      const Vec3 blo{b.centre[0] - b.radius, b.centre[1] - b.radius, b.centre[2] - b.radius};
+      const Vec3 bhi{b.centre[0] + b.radius, b.centre[1] + b.radius, b.centre[2] + b.radius};
+      if (blo[0] >= lo[0] && blo[1] >= lo[1] && blo[2] >= lo[2] && bhi[0] <= hi[0] &&
+          bhi[1] <= hi[1] && bhi[2] <= hi[2])
+        continue;
+      if (!ideal.holds(blo, bhi)) return {};
+      ideal.for_each_in(blo, bhi, [&](std::size_t key, const Vec3& p) {
+        const Vec3 d = sub(p, b.centre);
+        if (!(held[key % n] >> (key / n) & 1) && dot(d, d) <= b.radius * b.radius) add(key, p);
+      });
     }
-    std::sort(edges.begin() + static_cast<std::ptrdiff_t>(first), edges.end(),
-              [](const SiteEdge& a, const SiteEdge& b) { return a.j->info() < b.j->info(); });
+    if (sites.empty()) break;
+    if (sites.size() > t.number_of_vertices() && margin < max_margin) return {};
+    const std::size_t before = t.number_of_vertices();
+    t.insert(sites.begin(), sites.end());
+    if (t.number_of_vertices() != before + sites.size()) coincide();
   }
-  std::vector<std::pair<double, double>> pyramid(edges.size());
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < edges.size(); ++k) pyramid[k] = pyramids(t, edges[k]);
-
-  // Summed serially in edge order: the volumes depend neither on the threads
-  // nor on the run.
-  out.volume.assign(n, 0);
-  for (std::size_t k = 0; k < edges.size(); ++k) {
-    out.volume[edges[k].i->info()] += pyramid[k].first;
-    if (real(edges[k].j)) out.volume[edges[k].j->info()] += pyramid[k].second;
-  }
+  Attempt out{true, 0};
+  for (const auto c : t.finite_cell_handles())
+    if (c->info().radius > 0) {  // the cells around the slab's particles
+      out.reach = std::max(out.reach, beyond(slab, box, zb, c->info()));
+      add_orthoschemes(c, own, fixed, volume);
+    }
   return out;
+}
+
+// The volumes of the slab's particles, the margin widened until the cells
+// close (from `start`, or 1.5 mean spacings of the slab); returns how far
+// beyond the slab the ghosts had to be complete.
+double slab_volumes(const IdealPoints& ideal, ZBoundary zb, const Slab& slab,
+                    const std::vector<std::size_t>& slab_of, double start, double max_margin,
+                    const FixedVolume& fixed, std::vector<Fixed>& volume, const std::string& where,
+                    double diameter) {
+  const Box& box = ideal.box();
+  const double spacing = std::cbrt((slab.x1 - slab.x0) * box.ly * box.lz() /
+                                   static_cast<double>(slab.particles.size()));
+  double margin = std::min(max_margin, start > 0 ? start : 1.5 * spacing);
+  for (;;) {
+    const Attempt a =
+        tessellate(ideal, zb, slab, slab_of, margin, max_margin, fixed, volume, where);
+    if (a.done) return std::max(margin, a.reach);
+    if (margin >= max_margin) {
+      std::ostringstream what;
+      what << std::setprecision(3)
+           << "Voronoi cells would need ghost images more than one box edge ("
+           << max_margin / diameter << " d) beyond the box: too few particles";
+      fail(where, what.str());
+    }
+    margin = std::min(max_margin, 2 * margin);
+  }
+}
+
+// Slabs some twelve mean spacings wide: wide enough that the ghosts at their
+// faces stay a minor part of each, narrow enough to share out among threads.
+std::size_t slab_count(const Box& box, double spacing) {
+  return std::max<std::size_t>(1, static_cast<std::size_t>(box.lx / (12 * spacing)));
 }
 
 }  // namespace
@@ -299,34 +454,52 @@ void VoronoiVolumes::compute(const Frame& frame) {
   margin_ = total_volume_ = 0;
   if (n == 0) return;
 
+  const double spacing = std::cbrt(box.volume() / static_cast<double>(n));
+  const IdealPoints ideal(r, box, z_, spacing);
+  const std::size_t count = slabs_ > 0 ? slabs_ : slab_count(box, spacing);
+  std::vector<Slab> slabs(count);
+  for (std::size_t s = 0; s < count; ++s)
+    slabs[s] = {s, box.lx * static_cast<double>(s) / static_cast<double>(count),
+                box.lx * static_cast<double>(s + 1) / static_cast<double>(count), {}};
+  std::vector<std::size_t> slab_of(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    slab_of[i] = std::min(count - 1, static_cast<std::size_t>(r.x[i] / box.lx * count));
+    slabs[slab_of[i]].particles.push_back(i);
+  }
+
   const double max_margin = z_ == ZBoundary::periodic ? std::min({box.lx, box.ly, box.lz()})
                                                       : std::min(box.lx, box.ly);
-  double margin = start_margin_ > 0 ? start_margin_
-                                    : 3 * std::cbrt(box.volume() / static_cast<double>(n));
-  margin = std::min(margin, max_margin);
-  for (;;) {
-    Tessellation tess = tessellate(r, box, z_, margin, where);
-    if (tess.needed_margin <= margin) {
-      volume_ = std::move(tess.volume);
-      break;
+  // The most crowded slabs first, to share them out evenly.
+  std::vector<std::size_t> order(count);
+  for (std::size_t s = 0; s < count; ++s) order[s] = s;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return slabs[a].particles.size() > slabs[b].particles.size();
+  });
+  const FixedVolume fixed(box.volume());
+  std::vector<Fixed> volume(n, 0);
+  std::vector<double> reach(count, 0);
+  std::vector<std::exception_ptr> error(count);
+  // Each slab writes the volumes of its own particles only.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t s = order[k];
+    if (slabs[s].particles.empty()) continue;
+    try {
+      reach[s] = slab_volumes(ideal, z_, slabs[s], slab_of, start_margin_, max_margin, fixed,
+                              volume, where, frame.diameter);
+    } catch (...) {
+      error[s] = std::current_exception();
     }
-    if (margin >= max_margin) {
-      std::ostringstream what;
-      what << std::setprecision(3)
-           << "Voronoi cells would need ghost images more than one box edge ("
-           << max_margin / frame.diameter << " d) beyond the box: too few particles";
-      fail(where, what.str());
-    }
-    // The needed margin measured here suffices (10 % more absorbs rounding of
-    // the cell vertices), but cells cut off only by a thin ghost layer
-    // overestimate it grossly, hence at most a doubling per pass.
-    margin = std::min({max_margin, 2 * margin, 1.1 * tess.needed_margin});
   }
-  margin_ = margin;
+  for (const auto& e : error)
+    if (e) std::rethrow_exception(e);
+  margin_ = *std::max_element(reach.begin(), reach.end());
 
   const double sphere = std::numbers::pi / 6 * std::pow(frame.diameter, 3);
+  volume_.resize(n);
   phi_loc_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    volume_[i] = fixed.to_double(volume[i]);
     phi_loc_[i] = sphere / volume_[i];
     total_volume_ += volume_[i];
   }

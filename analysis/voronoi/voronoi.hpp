@@ -2,6 +2,7 @@
 // Local filling fraction phi_loc(i) = (pi/6) d^3 / V_i from the Voronoi cell
 // V_i of each particle in one snapshot (physics.md section 5): periodic in x
 // and y; in z either clipped by the two wall planes or periodic.
+#include <cstddef>
 #include <vector>
 
 #include "frame.hpp"
@@ -12,31 +13,40 @@ namespace granvdw {
 // periodically with period zhi - zlo (a bulk sample without walls).
 enum class ZBoundary { walls, periodic };
 
-// The tessellation is built from the particles plus their periodic images and
-// wall mirror images within a ghost margin of the box. The margin adapts to
-// the frame: a cell is accepted only when the ghosts provably contain every
-// point that could cut it, otherwise the margin is widened and the frame redone.
+// The box is cut into slabs along x, each tessellated on its own (and in
+// parallel): its particles plus the periodic images, wall mirror images and
+// other slabs' particles within a ghost margin, plus every further image that
+// could cut one of its cells, until each cell provably sees all the points
+// that cut it. The volumes come out bit for bit the same whatever the slabs,
+// the margin or the number of threads.
 class VoronoiVolumes {
  public:
   explicit VoronoiVolumes(ZBoundary z = ZBoundary::walls) : z_(z) {}
 
-  // Ghost margin of the first attempt (m); 0, the default, takes three mean
-  // inter-particle spacings.
+  // Ghost margin around each slab at the first attempt (m); 0, the default,
+  // takes 1.5 mean inter-particle spacings of the slab. Only the time taken
+  // depends on it: a wide one costs ghosts in every slab.
   void set_start_margin(double margin);
+  // Number of slabs along x; 0, the default, makes them about twelve mean
+  // inter-particle spacings wide.
+  void set_slabs(std::size_t count) { slabs_ = count; }
 
   // Throws granvdw::Error, naming the frame step, for particles outside the
-  // slab, coincident particles, or cells that would need ghosts beyond one
+  // walls, coincident particles, or cells that would need ghosts beyond one
   // box length.
   void compute(const Frame& frame);
 
   const std::vector<double>& volume() const { return volume_; }    // m^3, per particle
   const std::vector<double>& phi_loc() const { return phi_loc_; }  // per particle
-  double margin() const { return margin_; }  // the ghost margin finally used (m)
+  // How far beyond its slab the ghosts of the widest-reaching slab had to be
+  // complete (m): the margin, or farther where a cell needed it.
+  double margin() const { return margin_; }
   double total_volume() const { return total_volume_; }  // sum of volume() (m^3)
 
  private:
   ZBoundary z_;
   double start_margin_ = 0;
+  std::size_t slabs_ = 0;
   std::vector<double> volume_, phi_loc_;
   double margin_ = 0, total_volume_ = 0;
 };

@@ -98,9 +98,9 @@ TEST(FrameAnalysis, ResultsDoNotDependOnThePreviousFrame) {
   fresh.compute(dense);
   used.compute(gas);
   used.compute(dense);
-  EXPECT_GT(used.voronoi().margin(), fresh.voronoi().margin());
+  EXPECT_EQ(used.voronoi().margin(), fresh.voronoi().margin());
   for (std::size_t i = 0; i < dense.size(); ++i) {
-    EXPECT_DOUBLE_EQ(used.voronoi().volume()[i], fresh.voronoi().volume()[i]);
+    EXPECT_EQ(used.voronoi().volume()[i], fresh.voronoi().volume()[i]);
     EXPECT_EQ(used.order().ql(6)[i], fresh.order().ql(6)[i]);
   }
 }
