@@ -61,5 +61,5 @@ if(GRANVDW_BENCH)
 endif()
 
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw)
-install(PROGRAMS scripts/install-deps scripts/demo
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/scripts)
+install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/scripts USE_SOURCE_PERMISSIONS)
+install(DIRECTORY workflow/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/workflow USE_SOURCE_PERMISSIONS)
