@@ -19,9 +19,11 @@
 // widened ball of v is a concave condition on v, so the balls of the vertices
 // cover those of every point of the cell, and the smaller cells after the
 // insertion have their balls inside the old ones. A cell that is unbounded, or
-// whose ball reaches beyond the images held, asks for a wider margin instead,
-// and so do more missing points than the slab holds (cells cut off by a thin
-// ghost layer reach grossly too far).
+// whose ball reaches farther than any true cell can, asks for a wider margin
+// instead, and so do more missing points than the slab holds (cells cut off by
+// a thin ghost layer reach grossly too far). Images are taken as far out as
+// the balls reach, several box lengths in a narrow box whose particles leave
+// most of it empty.
 //
 // Every site carries a key that names its particle and image; each Delaunay
 // cell's share of a volume is computed from its vertices in key order, and the
@@ -47,6 +49,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -130,15 +133,24 @@ struct Positions {
   std::vector<double> x, y, z;
 };
 
-// The ideal point set, on a grid of the particles for box queries. Each
-// particle has 27 images: k = 0 (itself), 1, 2 per axis, in x and y shifted by
-// +L and -L, in z mirrored across zlo and zhi (walls) or shifted by +lz, -lz.
-// A site's key is image * n + particle, image = kx + 3 ky + 9 kz, so the
-// particles themselves have keys below n.
+// The ideal point set, on a grid of the particles for box queries: every
+// particle with its periodic images (shifted by any whole number of box
+// lengths) and, with walls, its mirror images across zlo and zhi. Those
+// mirrors clip the cells exactly at the wall planes; further reflections are
+// never nearer to a point between the walls than the particle itself, so they
+// are left out. A site's key holds the particle in its low 32 bits and above
+// it the image along x, y and z; a periodic shift s is coded 2s for s >= 0
+// and -2s - 1 below, a wall image as 0 (itself), 1 (across zlo), 2 (across
+// zhi). The particles themselves have keys below n, and the order of keys
+// does not depend on how many images a slab holds.
 class IdealPoints {
  public:
+  using Key = std::uint64_t;
+
   IdealPoints(const Positions& r, const Box& box, ZBoundary zb, double cell)
       : r_(r), box_(box), walls_(zb == ZBoundary::walls), n_(r.x.size()) {
+    if (n_ >= (std::size_t{1} << kParticleBits))
+      fail("VoronoiVolumes", "more than 2^32 particles in one frame");
     for (int d = 0; d < 3; ++d) {
       cells_[d] = std::max(1, static_cast<int>(length_[d] / cell));
       cell_[d] = length_[d] / cells_[d];
@@ -160,70 +172,104 @@ class IdealPoints {
 
   std::size_t particles() const { return n_; }
   const Box& box() const { return box_; }
-
-  Vec3 position(std::size_t key) const {
-    const std::size_t i = key % n_, image = key / n_;
-    return {map(0, image % 3, r_.x[i]), map(1, image / 3 % 3, r_.y[i]), map(2, image / 9, r_.z[i])};
+  static std::size_t particle(Key key) { return key & kParticleMask; }
+  // 0-26 for the images within one box length (codes 0-2 on every axis), else -1.
+  static int near_image(Key key) {
+    const Key x = code(key, 0), y = code(key, 1), z = code(key, 2);
+    return x <= 2 && y <= 2 && z <= 2 ? static_cast<int>(x + 3 * y + 9 * z) : -1;
   }
 
-  // Whether the images hold every ideal point in [lo, hi]: one box length
-  // beyond the box in the periodic directions (beyond one wall height there
-  // are no ideal points).
+  Vec3 position(Key key) const {
+    const std::size_t i = particle(key);
+    return {map(0, code(key, 0), r_.x[i]), map(1, code(key, 1), r_.y[i]),
+            map(2, code(key, 2), r_.z[i])};
+  }
+
+  // Whether the keys can name every ideal point in [lo, hi].
   bool holds(const Vec3& lo, const Vec3& hi) const {
-    for (int d = 0; d < 3; ++d)
-      if (!(walls_ && d == 2) &&
-          (lo[d] < origin_[d] - length_[d] || hi[d] > origin_[d] + 2 * length_[d]))
-        return false;
+    for (int d = 0; d < 3; ++d) {
+      if (walls_ && d == 2) continue;  // no ideal points beyond the mirrors
+      const double limit = (kMaxShift - 1) * length_[d];
+      if (!(lo[d] - origin_[d] > -limit && hi[d] - origin_[d] < limit)) return false;
+    }
     return true;
   }
 
-  // f(key, position) for every ideal point in the box [lo, hi].
+  // f(key, position) for every ideal point in the box [lo, hi] (which holds()).
   template <class F>
   void for_each_in(const Vec3& lo, const Vec3& hi, F&& f) const {
-    for (std::size_t image = 0; image < 27; ++image) {
-      const std::array<std::size_t, 3> k{image % 3, image / 3 % 3, image / 9};
-      // The grid cells whose particles this image could carry into [lo, hi]
-      // (a little wider, for the rounding of the preimage).
-      std::array<int, 3> first{}, last{};
-      bool any = true;
-      for (int d = 0; d < 3 && any; ++d) {
-        const auto [l, h] = preimage(d, k[d], lo[d], hi[d]);
-        const double slack = 1e-9 * (std::abs(origin_[d]) + length_[d]);
-        first[d] = std::max(0, index(d, l - slack));
-        last[d] = std::min(cells_[d] - 1, index(d, h + slack));
-        any = first[d] <= last[d];
-      }
-      if (!any) continue;
-      for (int cz = first[2]; cz <= last[2]; ++cz)
-        for (int cy = first[1]; cy <= last[1]; ++cy)
-          for (int cx = first[0]; cx <= last[0]; ++cx) {
-            const std::size_t c = flat(cx, cy, cz);
-            for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) {
-              const std::size_t key = image * n_ + particle_[m];
-              const Vec3 p = position(key);
-              if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] &&
-                  p[2] >= lo[2] && p[2] <= hi[2])
-                f(key, p);
-            }
-          }
-    }
+    std::array<std::vector<Image>, 3> images;
+    for (int d = 0; d < 3; ++d) images[d] = images_in(d, lo[d], hi[d]);
+    for (const Image& iz : images[2])
+      for (const Image& iy : images[1])
+        for (const Image& ix : images[0]) {
+          const Key image = ix.code << kParticleBits | iy.code << (kParticleBits + kCodeBits) |
+                            iz.code << (kParticleBits + 2 * kCodeBits);
+          for (int cz = iz.first; cz <= iz.last; ++cz)
+            for (int cy = iy.first; cy <= iy.last; ++cy)
+              for (int cx = ix.first; cx <= ix.last; ++cx) {
+                const std::size_t c = flat(cx, cy, cz);
+                for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) {
+                  const Key key = image | particle_[m];
+                  const Vec3 p = position(key);
+                  if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] &&
+                      p[2] >= lo[2] && p[2] <= hi[2])
+                    f(key, p);
+                }
+              }
+        }
   }
 
  private:
-  double map(int d, std::size_t k, double u) const {
-    if (k == 0) return u;
-    if (walls_ && d == 2) return 2 * (k == 1 ? box_.zlo : box_.zhi) - u;
-    return k == 1 ? u + length_[d] : u - length_[d];
+  static constexpr int kParticleBits = 32, kCodeBits = 10;
+  static constexpr Key kParticleMask = (Key{1} << kParticleBits) - 1;
+  static constexpr double kMaxShift = 1 << (kCodeBits - 1);
+
+  // One image along an axis and the grid cells it can carry into a query.
+  struct Image {
+    Key code;
+    int first, last;
+  };
+
+  static Key code(Key key, int d) {
+    return key >> (kParticleBits + d * kCodeBits) & ((Key{1} << kCodeBits) - 1);
   }
-  // The coordinates u whose image k lies in [l, h].
-  std::pair<double, double> preimage(int d, std::size_t k, double l, double h) const {
-    if (k == 0) return {l, h};
+  static double shift(Key code) {
+    return code % 2 == 0 ? static_cast<double>(code / 2) : -static_cast<double>((code + 1) / 2);
+  }
+
+  // The images along d that can fall into [l, h], with the grid cells whose
+  // particles they carry there (a little wider, for the rounding of the
+  // preimage).
+  std::vector<Image> images_in(int d, double l, double h) const {
+    std::vector<Image> out;
+    const auto add = [&](Key code, double pl, double ph) {
+      const double slack = 1e-9 * (std::abs(origin_[d]) + length_[d]);
+      const Image im{code, std::max(0, index(d, pl - slack)),
+                     std::min(cells_[d] - 1, index(d, ph + slack))};
+      if (im.first <= im.last) out.push_back(im);
+    };
     if (walls_ && d == 2) {
-      const double w = 2 * (k == 1 ? box_.zlo : box_.zhi);
-      return {w - h, w - l};
+      add(0, l, h);
+      for (Key k = 1; k <= 2; ++k) {
+        const double w = 2 * (k == 1 ? box_.zlo : box_.zhi);
+        add(k, w - h, w - l);
+      }
+      return out;
     }
-    const double shift = k == 1 ? length_[d] : -length_[d];
-    return {l - shift, h - shift};
+    const auto lowest = static_cast<long>(std::floor((l - origin_[d]) / length_[d])) - 1;
+    const auto highest = static_cast<long>(std::floor((h - origin_[d]) / length_[d])) + 1;
+    for (long s = lowest; s <= highest; ++s) {
+      const double by = static_cast<double>(s) * length_[d];
+      add(s >= 0 ? 2 * static_cast<Key>(s) : 2 * static_cast<Key>(-s) - 1, l - by, h - by);
+    }
+    return out;
+  }
+
+  double map(int d, Key code, double u) const {
+    if (code == 0) return u;
+    if (walls_ && d == 2) return 2 * (code == 1 ? box_.zlo : box_.zhi) - u;
+    return u + shift(code) * length_[d];
   }
   int index(int d, double u) const {
     const double c = std::floor((u - origin_[d]) / cell_[d]);
@@ -241,6 +287,29 @@ class IdealPoints {
   std::array<int, 3> cells_{};
   Vec3 cell_{};
   std::vector<std::size_t> start_, particle_;  // the particles of each grid cell
+};
+
+// The ideal points a slab holds: a bit per particle for each of the 27
+// images within one box length, which nearly every slab keeps to, and a set
+// of the farther ones.
+class HeldImages {
+ public:
+  explicit HeldImages(std::size_t n) : near_(n, 0) {}
+  void insert(IdealPoints::Key key) {
+    if (const int b = IdealPoints::near_image(key); b >= 0)
+      near_[IdealPoints::particle(key)] |= std::uint32_t{1} << b;
+    else
+      far_.insert(key);
+  }
+  bool contains(IdealPoints::Key key) const {
+    if (const int b = IdealPoints::near_image(key); b >= 0)
+      return near_[IdealPoints::particle(key)] >> b & 1;
+    return far_.contains(key);
+  }
+
+ private:
+  std::vector<std::uint32_t> near_;
+  std::unordered_set<IdealPoints::Key> far_;
 };
 
 // A range of x and the particles in it.
@@ -332,10 +401,10 @@ Attempt tessellate(const IdealPoints& ideal, ZBoundary zb, const Slab& slab,
   const Box& box = ideal.box();
   const Vec3 lo{slab.x0 - margin, -margin, box.zlo - margin};
   const Vec3 hi{slab.x1 + margin, box.ly + margin, box.zhi + margin};
-  std::vector<std::uint32_t> held(n, 0);  // per particle, a bit per image held
-  std::vector<std::pair<Site, std::size_t>> sites;
-  const auto add = [&](std::size_t key, const Vec3& p) {
-    held[key % n] |= std::uint32_t{1} << (key / n);
+  HeldImages held(n);
+  std::vector<std::pair<Site, IdealPoints::Key>> sites;
+  const auto add = [&](IdealPoints::Key key, const Vec3& p) {
+    held.insert(key);
     sites.emplace_back(site(p), key);
   };
   ideal.for_each_in(lo, hi, add);
@@ -368,10 +437,13 @@ Attempt tessellate(const IdealPoints& ideal, ZBoundary zb, const Slab& slab,
       if (blo[0] >= lo[0] && blo[1] >= lo[1] && blo[2] >= lo[2] && bhi[0] <= hi[0] &&
           bhi[1] <= hi[1] && bhi[2] <= hi[2])
         continue;
-      if (!ideal.holds(blo, bhi)) return {};
-      ideal.for_each_in(blo, bhi, [&](std::size_t key, const Vec3& p) {
+      // Balls that far out come from a ghost layer too thin to shape the
+      // cells; past max_margin every cell is within its particle's reach.
+      if (beyond(slab, box, zb, b) > max_margin) return {};
+      if (!ideal.holds(blo, bhi)) fail(where, "Voronoi ghost images beyond 511 box lengths");
+      ideal.for_each_in(blo, bhi, [&](IdealPoints::Key key, const Vec3& p) {
         const Vec3 d = sub(p, b.centre);
-        if (!(held[key % n] >> (key / n) & 1) && dot(d, d) <= b.radius * b.radius) add(key, p);
+        if (dot(d, d) <= b.radius * b.radius && !held.contains(key)) add(key, p);
       });
     }
     if (sites.empty()) break;
@@ -404,11 +476,10 @@ double slab_volumes(const IdealPoints& ideal, ZBoundary zb, const Slab& slab,
     const Attempt a =
         tessellate(ideal, zb, slab, slab_of, margin, max_margin, fixed, volume, where);
     if (a.done) return std::max(margin, a.reach);
-    if (margin >= max_margin) {
+    if (margin >= max_margin) {  // cannot happen: see max_margin in compute()
       std::ostringstream what;
-      what << std::setprecision(3)
-           << "Voronoi cells would need ghost images more than one box edge ("
-           << max_margin / diameter << " d) beyond the box: too few particles";
+      what << std::setprecision(3) << "Voronoi cells did not close within a ghost margin of "
+           << max_margin / diameter << " d";
       fail(where, what.str());
     }
     margin = std::min(max_margin, 2 * margin);
@@ -467,8 +538,12 @@ void VoronoiVolumes::compute(const Frame& frame) {
     slabs[slab_of[i]].particles.push_back(i);
   }
 
-  const double max_margin = z_ == ZBoundary::periodic ? std::min({box.lx, box.ly, box.lz()})
-                                                      : std::min(box.lx, box.ly);
+  // A particle's own images bound its cell to within half a box edge in x
+  // and y, the walls (or images) in z, so to within R; each circumsphere of
+  // the cell lies within 2R, 2.02R once widened. Ghosts complete to that
+  // margin leave every cell exact at the first triangulation.
+  const double R = std::sqrt(box.lx * box.lx / 4 + box.ly * box.ly / 4 + box.lz() * box.lz());
+  const double max_margin = 2.1 * R;
   // The most crowded slabs first, to share them out evenly.
   std::vector<std::size_t> order(count);
   for (std::size_t s = 0; s < count; ++s) order[s] = s;

@@ -32,8 +32,7 @@ class VoronoiVolumes {
   void set_slabs(std::size_t count) { slabs_ = count; }
 
   // Throws granvdw::Error, naming the frame step, for particles outside the
-  // walls, coincident particles, or cells that would need ghosts beyond one
-  // box length.
+  // walls or coincident particles.
   void compute(const Frame& frame);
 
   const std::vector<double>& volume() const { return volume_; }    // m^3, per particle

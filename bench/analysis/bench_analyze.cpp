@@ -160,7 +160,8 @@ void BM_Voronoi(benchmark::State& state) {
 void BM_RdfProfiles(benchmark::State& state) {
   setup(state);
   const Frame& f = snapshot();
-  RadialDistribution rdf(5 * f.diameter, 200);
+  // 5 d, or less in a narrow box (the range must stay below half the edges).
+  RadialDistribution rdf(std::min(5 * f.diameter, 0.49 * std::min(f.box.lx, f.box.ly)), 200);
   DensityProfile x(ProfileAxis::x, 160), z(ProfileAxis::z, 74);
   for (auto _ : state) {
     rdf.compute(f);
@@ -171,16 +172,13 @@ void BM_RdfProfiles(benchmark::State& state) {
   finish(state);
 }
 
-// Everything `granvdw-analyze observables` does per frame, file I/O aside:
-// for the first frame of a run (the Voronoi ghost margin found from scratch)
-// and for a later one (the margin carried over from the previous frame).
-void full_frame(benchmark::State& state, bool first_of_run) {
+// Everything `granvdw-analyze observables` does per frame, file I/O aside.
+void BM_FullFrame(benchmark::State& state) {
   setup(state);
   const Frame& f = snapshot();
   FrameAnalysis analysis;
   TrajectoryObservables obs(ObservableSettings{}, f);
   for (auto _ : state) {
-    if (first_of_run) analysis = FrameAnalysis();
     analysis.compute(f);
     obs.add(0, f, analysis);
   }
@@ -189,9 +187,6 @@ void full_frame(benchmark::State& state, bool first_of_run) {
   finish(state);
 }
 
-void BM_FullFrameFirst(benchmark::State& state) { full_frame(state, true); }
-void BM_FullFrameInRun(benchmark::State& state) { full_frame(state, false); }
-
 void threads(benchmark::internal::Benchmark* b) {
   b->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 }
@@ -199,8 +194,7 @@ BENCHMARK(BM_Neighbors)->Apply(threads);
 BENCHMARK(BM_SteinhardtXiClusters)->Apply(threads);
 BENCHMARK(BM_Voronoi)->Apply(threads);
 BENCHMARK(BM_RdfProfiles)->Apply(threads);
-BENCHMARK(BM_FullFrameFirst)->Apply(threads);
-BENCHMARK(BM_FullFrameInRun)->Apply(threads);
+BENCHMARK(BM_FullFrame)->Apply(threads);
 
 }  // namespace
 }  // namespace granvdw

@@ -123,6 +123,20 @@ TEST(PhaseSynthetic, SpanningAggregateIsCluster) {
   EXPECT_NEAR(r.evidence.phi_pmax, 0.66, 0.03);  // random close packing inside
 }
 
+// The A = 0.36 d state of the reduced-box validation runs: one aggregate in
+// the 40 d x 10 d x 18.5 d box and no gas at all, so that the Voronoi cells
+// of its surface reach beyond the 10 d box width.
+TEST(PhaseSynthetic, LoneAggregateInTheReducedBoxIsCluster) {
+  Frame f;
+  f.diameter = kD;
+  f.box = {40 * kD, 10 * kD, 0, 18.5 * kD};
+  packing::add_jammed(f, {12 * kD, 24 * kD, 0, 6 * kD}, count(0.65, 12, 10, 6), 5);
+  const Result r = classify({f});
+  EXPECT_EQ(r.phase, Phase::cluster);
+  EXPECT_GT(r.margin, 0.5);
+  EXPECT_EQ(r.evidence.gas_fraction, 0);
+}
+
 TEST(PhaseSynthetic, UniformGasIsHomogeneousGas) {
   std::vector<Frame> frames;
   std::mt19937_64 rng(4);

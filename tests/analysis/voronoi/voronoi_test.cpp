@@ -210,7 +210,7 @@ TEST(VoronoiSlivers, NearlyDegenerateLatticeKeepsItsVolumes) {
 TEST(VoronoiMargin, DiluteGasWidensATooSmallMargin) {
   const Frame f = random_packing(0.05, 400, 14 * kD, 12 * kD, 0.3 * kD, ZBoundary::walls, 5);
   VoronoiVolumes large;
-  large.set_start_margin(f.box.ly);  // all the ghosts there can be
+  large.set_start_margin(f.box.ly);  // wider than any cell needs
   large.compute(f);
   // Every start below what the gas needs (several d), each widened along its
   // own sequence of passes.
@@ -227,23 +227,88 @@ TEST(VoronoiMargin, DiluteGasWidensATooSmallMargin) {
   }
 }
 
-TEST(VoronoiMargin, TooFewParticlesNameTheFrame) {
-  // One particle in a long thin box: its cell is the whole box, and the
-  // circumspheres of the image lattice reach far beyond ly.
+// One particle in a long thin box: its cell is the whole box, closed by
+// images and circumspheres that reach many box widths beyond ly.
+TEST(VoronoiMargin, LoneParticleFillsTheBox) {
+  for (const ZBoundary zb : {ZBoundary::walls, ZBoundary::periodic}) {
+    Frame f;
+    f.diameter = kD;
+    f.box = {50 * kD, 2 * kD, 0.3 * kD, 2.3 * kD};
+    f.x = {20 * kD};
+    f.y = {kD};
+    f.z = {1.1 * kD};
+    VoronoiVolumes v(zb);
+    v.compute(f);
+    ASSERT_EQ(v.volume().size(), 1u);
+    EXPECT_NEAR(v.volume()[0] / f.box.volume(), 1, 1e-9);
+    EXPECT_GT(v.margin(), 2 * f.box.ly);
+  }
+}
+
+// A jittered fcc ball without any gas in the reduced box of the validation
+// runs (40 d x 10 d x 18.5 d): the cells of its surface fill the empty box,
+// reaching several box widths in y, and shallow ghost layers would cut them.
+Frame aggregate_without_gas() {
   Frame f;
   f.diameter = kD;
-  f.step = 4242;
-  f.box = {50 * kD, 2 * kD, 0, 2 * kD};
-  f.x = {20 * kD};
-  f.y = {kD};
-  f.z = {kD};
-  VoronoiVolumes v;
-  try {
-    v.compute(f);
-    FAIL() << "expected granvdw::Error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("frame step 4242"), std::string::npos) << e.what();
+  f.step = 31;
+  f.box = {40 * kD, 10 * kD, 0.3 * kD, 18.8 * kD};
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-0.01 * kD, 0.01 * kD);
+  const double a = 1.02 * std::numbers::sqrt2 * kD, radius = 4 * kD;
+  const test::Vec3 centre{31 * kD, 6 * kD, 5 * kD};  // wrapping across x = lx
+  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j)
+      for (int k = -4; k <= 4; ++k)
+        for (const auto& b : basis) {
+          const test::Vec3 r{(i + b[0]) * a, (j + b[1]) * a, (k + b[2]) * a};
+          if (test::dot(r, r) > radius * radius) continue;
+          f.x.push_back(Box::wrap(centre[0] + r[0] + u(rng), f.box.lx));
+          f.y.push_back(Box::wrap(centre[1] + r[1] + u(rng), f.box.ly));
+          f.z.push_back(centre[2] + r[2] + u(rng));
+        }
+  return f;
+}
+
+TEST(VoronoiMargin, AggregateWithoutGasInANarrowBox) {
+  const Frame f = aggregate_without_gas();
+  VoronoiVolumes one, many;
+  one.set_slabs(1);
+  many.set_slabs(8);
+  one.compute(f);
+  many.compute(f);
+  EXPECT_GT(many.margin(), f.box.ly);  // ghosts beyond one box edge were needed
+  EXPECT_NEAR(many.total_volume() / f.box.volume(), 1, 1e-9);
+  ASSERT_EQ(one.volume().size(), f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) ASSERT_EQ(many.volume()[i], one.volume()[i]) << i;
+
+  // The largest cells, the outermost particles in y and z, and the central one.
+  std::vector<std::size_t> order(f.size());
+  for (std::size_t i = 0; i < f.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t p, std::size_t q) { return many.volume()[p] > many.volume()[q]; });
+  std::vector<std::size_t> picks(order.begin(), order.begin() + 4);
+  const auto off_centre = [&](std::size_t i) {
+    double dx = f.x[i] - 31 * kD, dy = f.y[i] - 6 * kD;
+    f.box.minimum_image(dx, dy);
+    return dx * dx + dy * dy + (f.z[i] - 5 * kD) * (f.z[i] - 5 * kD);
+  };
+  std::size_t inner = 0;
+  for (std::size_t i = 1; i < f.size(); ++i)
+    if (off_centre(i) < off_centre(inner)) inner = i;
+  picks.push_back(inner);
+  for (const auto* u : {&f.y, &f.z}) {
+    picks.push_back(static_cast<std::size_t>(std::min_element(u->begin(), u->end()) - u->begin()));
+    picks.push_back(static_cast<std::size_t>(std::max_element(u->begin(), u->end()) - u->begin()));
   }
+  for (std::size_t i : picks) {
+    const double reference = test::brute_force_cell_volume(f, i, ZBoundary::walls);
+    EXPECT_NEAR(many.volume()[i] / reference, 1, 1e-9) << "particle " << i;
+  }
+  // A surface cell spans much of the empty box; the central one is the fcc cell.
+  EXPECT_GT(many.volume()[order.front()], 100 * std::pow(kD, 3));
+  EXPECT_NEAR(many.phi_loc()[inner] / (kFcc / std::pow(1.02, 3)), 1, 0.01);  // jitter
 }
 
 TEST(VoronoiInput, ParticleOutsideTheWallsIsAnError) {
