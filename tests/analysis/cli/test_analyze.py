@@ -14,7 +14,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["GRANVDW_SOURCE_DIR"], "tests", "cli"))
-from simtest import sim  # noqa: E402  (the small thesis box, N = 367, 5 frames)
+from simtest import TempDirTest, sim  # noqa: E402  (sim: the small thesis box, N = 367, 5 frames)
 
 ANALYZE = os.environ["GRANVDW_ANALYZE"]
 D = 70e-6
@@ -54,19 +54,7 @@ def write_plain_h5md(path, pos, edges, unit, scale):
         g.create_dataset("value", data=(pos * scale)[None]).attrs["unit"] = np.bytes_(unit)
 
 
-class Workdir(unittest.TestCase):
-    def setUp(self):
-        self._tmp = tempfile.TemporaryDirectory()
-        self.dir = self._tmp.name
-
-    def tearDown(self):
-        self._tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-
-class PlainH5md(Workdir):
+class PlainH5md(TempDirTest):
     """An fcc block in micrometres between the box faces z = 0 and Lz."""
 
     def setUp(self):
@@ -154,7 +142,7 @@ class PlainH5md(Workdir):
             self.assertEqual(f["frames/cluster_count"][0], 1)
 
 
-class SimulatedRun(Workdir):
+class SimulatedRun(TempDirTest):
     """A 367-particle run of granvdw-sim, 5 frames with moving walls."""
 
     @classmethod
