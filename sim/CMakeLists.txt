@@ -10,6 +10,11 @@ add_library(granvdw_sim STATIC
 )
 target_include_directories(granvdw_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(granvdw_sim PUBLIC granvdw_common)
+# The force and move loops vectorise only if GCC may compute both arms of a
+# select: sqrt need not set errno, and floating-point exceptions do not trap
+# (nothing here enables traps or reads the flags). Neither flag changes a
+# result, unlike -ffast-math; the trajectories stay bit for bit.
+target_compile_options(granvdw_sim PRIVATE -fno-math-errno -fno-trapping-math)
 
 add_executable(granvdw-sim main.cpp)
 target_link_libraries(granvdw-sim PRIVATE granvdw_sim CLI11::CLI11)

@@ -25,6 +25,13 @@ struct ForceField {
   ForceField() = default;
 };
 
+// Minimum image of a coordinate difference (|dx| < 1.5 l), rounding as
+// Box::minimum_image, as two selects that vector lanes can run.
+inline double nearest_image(double dx, double half, double l) {
+  const double below = dx < -half ? -l : 0.0;
+  return dx - (dx > half ? l : below);
+}
+
 struct Walls {
   double zlo, zhi, velocity;
   double lx, ly;
@@ -35,35 +42,27 @@ struct ForceBuffers {
   std::vector<double> ax, ay, az;  // a^n
   std::vector<double> p_diss;      // dashpot power, each pair's charged to its first partner
   std::vector<double> p_wall;      // power the walls deliver
-  std::vector<double> pair_force;  // 3 per pair slot: force on the first partner
+  // kSlotLanes per pair slot: the force on the first partner (x, y, z), then
+  // the gap h (+inf beyond the cut-off), which marks the slots near contact.
+  // Four lanes make a slot one vector load in the gather.
+  std::vector<double> pair_force;
   void resize(std::size_t n, std::size_t pairs);
 };
+inline constexpr std::size_t kSlotLanes = 4;
 
 // Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
-// evaluates each pair once, stores its force, keeps the first partner's sum
-// and adds the walls; pass 2 (gather_acceleration) lets each second partner
-// collect its reactions in slot order. A fused time step runs pass 2
-// together with the move.
-void pair_and_wall_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
-                          double dt, ForceBuffers& out);
+// (pair_forces) evaluates each pair once and stores its force by slot, and
+// charges the pair dashpots' power to the first partners. Pass 2
+// (gather_forces) gives each particle the sum of its own row, the walls and,
+// minus, its reactions as second partner, in slot order: the same sums for
+// any thread count. A fused time step runs pass 2 together with the move.
+void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                 ForceBuffers& out);
+void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
+                   double dt, std::size_t begin, std::size_t end, ForceBuffers& out);
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out);
-
-inline void gather_acceleration(const VerletList& vl, std::size_t j, double inv_m, double g, ForceBuffers& out) {
-  const NeighborList& in = vl.incoming();
-  const double* pf = out.pair_force.data();
-  double fx = out.ax[j], fy = out.ay[j], fz = out.az[j];
-  for (std::uint32_t k = in.offset[j]; k < in.offset[j + 1]; ++k) {
-    const double* f = pf + 3 * static_cast<std::size_t>(in.index[k]);
-    fx -= f[0];
-    fy -= f[1];
-    fz -= f[2];
-  }
-  out.ax[j] = fx * inv_m;
-  out.ay[j] = fy * inv_m;
-  out.az[j] = fz * inv_m - g;
-}
 
 // What thermo output reports about the configuration r^n.
 struct Contacts {

@@ -10,47 +10,57 @@ namespace granvdw {
 
 namespace {
 
-// v^{n+1/2} = v^{n-1/2} + dt a^n, r^{n+1} = r^n + dt v^{n+1/2}, wrapped in x, y;
-// returns whether the particle left its Verlet-list reach. (a^n becomes the
-// state's a^{n-1} by a buffer swap after the loop, not a copy.) Raw pointers taken
-// once per step: through the vectors the compiler would reload every data
-// pointer after each store.
-class Mover {
- public:
-  Mover(State& s, const ForceBuffers& f, const VerletList& vl, double dt, double lx, double ly)
-      : x_(s.x.data()), y_(s.y.data()), z_(s.z.data()), vx_(s.vx.data()), vy_(s.vy.data()),
-        vz_(s.vz.data()), diss_(s.dissipated.data()),
-        work_(s.wall_work.data()), ax_(f.ax.data()), ay_(f.ay.data()), az_(f.az.data()),
-        pd_(f.p_diss.data()), pw_(f.p_wall.data()), rx_(vl.ref_x().data()), ry_(vl.ref_y().data()),
-        rz_(vl.ref_z().data()), dt_(dt), lx_(lx), ly_(ly), limit2_(vl.rebuild_distance2()) {}
-
-  bool operator()(std::size_t i) const {
-    const double ax = ax_[i], ay = ay_[i], az = az_[i];
-    const double vx = vx_[i] + dt_ * ax, vy = vy_[i] + dt_ * ay, vz = vz_[i] + dt_ * az;
-    double x = x_[i] + dt_ * vx, y = y_[i] + dt_ * vy;
-    const double z = z_[i] + dt_ * vz;
-    x += x < 0 ? lx_ : (x >= lx_ ? -lx_ : 0.0);
-    y += y < 0 ? ly_ : (y >= ly_ ? -ly_ : 0.0);
-    x_[i] = x;
-    y_[i] = y;
-    z_[i] = z;
-    vx_[i] = vx;
-    vy_[i] = vy;
-    vz_[i] = vz;
-    diss_[i] += dt_ * pd_[i];
-    work_[i] += dt_ * pw_[i];
-    double dx = x - rx_[i], dy = y - ry_[i];
-    const double dz = z - rz_[i];
-    Box{lx_, ly_, 0, 0}.minimum_image(dx, dy);
-    return dx * dx + dy * dy + dz * dz > limit2_;
-  }
-
- private:
-  double *__restrict x_, *__restrict y_, *__restrict z_, *__restrict vx_, *__restrict vy_, *__restrict vz_;
-  double *__restrict diss_, *__restrict work_;
-  const double *ax_, *ay_, *az_, *pd_, *pw_, *rx_, *ry_, *rz_;
-  double dt_, lx_, ly_, limit2_;
+// v^{n+1/2} = v^{n-1/2} + dt a^n, r^{n+1} = r^n + dt v^{n+1/2}, wrapped in x, y,
+// for particles [begin, end); returns whether one left its Verlet-list reach.
+// (a^n becomes the state's a^{n-1} by a buffer swap after the loop, not a
+// copy.) Branch-free, so that it vectorises; cloned like the force kernels.
+struct MoveKernel {
+  double *x, *y, *z, *vx, *vy, *vz, *diss, *work;
+  const double *ax, *ay, *az, *pd, *pw, *rx, *ry, *rz;
+  double dt, lx, ly, limit2;
 };
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(const MoveKernel& k, std::size_t begin,
+                                                                              std::size_t end) {
+  double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
+  double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
+  double *__restrict diss = k.diss, *__restrict work = k.work;
+  const double *__restrict ax = k.ax, *__restrict ay = k.ay, *__restrict az = k.az;
+  const double *__restrict pd = k.pd, *__restrict pw = k.pw;
+  const double *__restrict rx = k.rx, *__restrict ry = k.ry, *__restrict rz = k.rz;
+  const double dt = k.dt, lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, limit2 = k.limit2;
+  int stale = 0;
+#pragma omp simd reduction(| : stale)
+  for (std::size_t i = begin; i < end; ++i) {
+    const double ux = vx[i] + dt * ax[i], uy = vy[i] + dt * ay[i], uz = vz[i] + dt * az[i];
+    double px = x[i] + dt * ux, py = y[i] + dt * uy;
+    const double pz = z[i] + dt * uz;
+    const double over_x = px >= lx ? -lx : 0.0, over_y = py >= ly ? -ly : 0.0;
+    px += px < 0 ? lx : over_x;
+    py += py < 0 ? ly : over_y;
+    x[i] = px;
+    y[i] = py;
+    z[i] = pz;
+    vx[i] = ux;
+    vy[i] = uy;
+    vz[i] = uz;
+    diss[i] += dt * pd[i];
+    work[i] += dt * pw[i];
+    const double dx = nearest_image(px - rx[i], hx, lx), dy = nearest_image(py - ry[i], hy, ly);
+    const double dz = pz - rz[i];
+    stale |= dx * dx + dy * dy + dz * dz > limit2;
+  }
+  return stale != 0;
+}
+
+MoveKernel move_kernel(State& s, const ForceBuffers& f, const VerletList& vl, double dt, double lx, double ly) {
+  return {s.x.data(),         s.y.data(),         s.z.data(),         s.vx.data(),  s.vy.data(),
+          s.vz.data(),        s.dissipated.data(), s.wall_work.data(), f.ax.data(),  f.ay.data(),
+          f.az.data(),        f.p_diss.data(),    f.p_wall.data(),    vl.ref_x().data(), vl.ref_y().data(),
+          vl.ref_z().data(),  dt,                 lx,                 ly,           vl.rebuild_distance2()};
+}
+
+std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
 
 }  // namespace
 
@@ -133,15 +143,18 @@ void Simulation::advance(bool measure) {
   }
   const Walls w = walls_now();
   update_list(w);
-  pair_and_wall_forces(ff_, s_, verlet_, w, p_.dt, f_);
+  pair_forces(ff_, s_, verlet_, w, p_.dt, f_);
   const std::size_t n = s_.size();
-  const double inv_m = 1 / p_.m, g = gravity(time());
-  const Mover mover(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
+  const double g = gravity(time());
+  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
   bool stale = false;
-#pragma omp parallel for schedule(static, kChunk) reduction(|| : stale) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    gather_acceleration(verlet_, i, inv_m, g, f_);
-    stale = mover(i) || stale;
+  // Per chunk of particles: their accelerations, then their move, while the
+  // chunk's data is still in cache.
+#pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
+  for (std::size_t c = 0; c < chunks(n); ++c) {
+    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
+    gather_forces(ff_, s_, verlet_, w, g, p_.dt, begin, end, f_);
+    stale = move_range(mover, begin, end) || stale;
   }
   finish_step(stale);
 }
@@ -190,10 +203,11 @@ void Simulation::compute(bool measure) {
 
 void Simulation::move() {
   const std::size_t n = s_.size();
-  const Mover mover(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
+  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
   bool stale = false;
-#pragma omp parallel for schedule(static, kChunk) reduction(|| : stale) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) stale = mover(i) || stale;
+#pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
+  for (std::size_t c = 0; c < chunks(n); ++c)
+    stale = move_range(mover, c * kChunk, std::min(n, (c + 1) * kChunk)) || stale;
   finish_step(stale);
 }
 

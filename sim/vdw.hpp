@@ -1,6 +1,8 @@
 #pragma once
 // Hamaker van der Waals attraction between two spheres as a function of the
 // surface gap h (physics.md 2.2). Magnitudes; the force pulls the pair together.
+#include <limits>
+
 #include "granvdw/params.hpp"
 
 namespace granvdw {
@@ -33,6 +35,26 @@ struct Vdw {
       case VdwModel::off: return 0;
     }
     return 0;
+  }
+
+  // force() as one branch-free formula for every model, for vectorised loops:
+  // c / (max(h, lo) + a)^2 below h_cut, else 0. It rounds exactly as force()
+  // does (adding a = 0 is exact), so both may serve the same pair. The
+  // quotient is formed for every h, so that vector lanes may compute it.
+  struct Uniform {
+    double h_cut, lo, a, c;
+    double force(double h) const {
+      const double s = (h > lo ? h : lo) + a, f = c / (s * s);
+      return h < h_cut ? f : 0.0;
+    }
+  };
+  Uniform uniform() const {
+    switch (model) {
+      case VdwModel::shifted: return {h_cut, 0.0, a, A_s};
+      case VdwModel::original: return {h_cut, h0, 0.0, Hd24};
+      case VdwModel::off: break;
+    }
+    return {-std::numeric_limits<double>::infinity(), 0.0, 1.0, 0.0};
   }
 
   // Potential, zero at h_cut, -U0 at contact, linear continuation in overlap.

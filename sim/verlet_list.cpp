@@ -15,6 +15,9 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   // Counting sort of the pair slots by second partner; slots stay in
   // ascending order within a row.
   const std::size_t n = rx_.size();
+  owner_.resize(pairs_.index.size());
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(owner_.begin() + pairs_.offset[i], owner_.begin() + pairs_.offset[i + 1], static_cast<std::uint32_t>(i));
   incoming_.offset.assign(n + 1, 0);
   for (std::uint32_t j : pairs_.index) ++incoming_.offset[j + 1];
   for (std::size_t j = 0; j < n; ++j) incoming_.offset[j + 1] += incoming_.offset[j];

@@ -32,6 +32,9 @@ class VerletList {
 
   const NeighborList& pairs() const { return pairs_; }        // row i: partners j > i
   const NeighborList& incoming() const { return incoming_; }  // row j: pair slots (i, j), i < j
+  // First partner (row) of each pair slot: lets the force kernel run over
+  // the slots as one flat, vectorisable loop instead of short rows.
+  const std::vector<std::uint32_t>& owner() const { return owner_; }
   const std::vector<double>& ref_x() const { return rx_; }
   const std::vector<double>& ref_y() const { return ry_; }
   const std::vector<double>& ref_z() const { return rz_; }
@@ -41,6 +44,7 @@ class VerletList {
   double r_cut_, skin_;
   std::vector<double> rx_, ry_, rz_;
   NeighborList pairs_, incoming_;
+  std::vector<std::uint32_t> owner_;
   std::int64_t builds_ = 0;
 };
 
