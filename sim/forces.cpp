@@ -34,16 +34,16 @@ struct SlotKernel {
   const std::uint32_t *owner, *partner;
   double lx, ly, rc2, d;
   Vdw::Uniform vdw;
-  double* pf;
+  double *action, *reaction;  // force terms q and P + q
 };
 
-// Slots [q0, q1): the vdW force of each pair within r_cut (zero beyond) and
-// its gap, branch-free so that the pairs of many rows fill the vector lanes.
-// Contacts are left to add_contact.
+// Slots [q0, q1): the vdW force of each pair within r_cut (zero beyond) on
+// both partners, and its gap, branch-free so that the pairs of many rows
+// fill the vector lanes. Contacts are left to add_contact.
 GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q1) {
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
   const std::uint32_t *__restrict owner = k.owner, *__restrict partner = k.partner;
-  double* __restrict pf = k.pf;
+  double *__restrict action = k.action, *__restrict reaction = k.reaction;
   const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, rc2 = k.rc2, d = k.d;
   const Vdw::Uniform vdw = k.vdw;
   constexpr double kFar = std::numeric_limits<double>::infinity();
@@ -57,12 +57,17 @@ GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q
     const double dist = std::sqrt(r2), inv = 1 / dist;
     const double h = dist - d;
     const double fn = vdw.force(h);  // along n: towards j
-    const double fx = fn * (dx * inv), fy = fn * (dy * inv), fz = fn * (dz * inv);
-    double* f = pf + kSlotLanes * q;
-    f[0] = in ? fx : 0.0;
-    f[1] = in ? fy : 0.0;
-    f[2] = in ? fz : 0.0;
-    f[3] = in ? h : kFar;
+    const double fx = in ? fn * (dx * inv) : 0.0, fy = in ? fn * (dy * inv) : 0.0;
+    const double fz = in ? fn * (dz * inv) : 0.0;
+    double *a = action + kTermLanes * q, *b = reaction + kTermLanes * q;
+    a[0] = fx;
+    a[1] = fy;
+    a[2] = fz;
+    a[3] = in ? h : kFar;
+    b[0] = -fx;
+    b[1] = -fy;
+    b[2] = -fz;
+    b[3] = 0;
   }
 }
 
@@ -73,7 +78,8 @@ void add_contact(const ForceField& ff, const State& s, const VerletList& vl, con
                  std::size_t q, ForceBuffers& out) {
   const std::uint32_t i = vl.owner()[q], j = vl.pairs().index[q];
   const double hdt = 0.5 * dt;
-  const double dx = nearest_image(s.x[j] - s.x[i], 0.5 * w.lx, w.lx), dy = nearest_image(s.y[j] - s.y[i], 0.5 * w.ly, w.ly);
+  const double dx = nearest_image(s.x[j] - s.x[i], 0.5 * w.lx, w.lx);
+  const double dy = nearest_image(s.y[j] - s.y[i], 0.5 * w.ly, w.ly);
   const double dz = s.z[j] - s.z[i];
   const double r2 = dx * dx + dy * dy + dz * dz;
   const double dist = std::sqrt(r2), inv = 1 / dist;
@@ -87,111 +93,140 @@ void add_contact(const ForceField& ff, const State& s, const VerletList& vl, con
   if (h < 0) fn += ff.k * h;  // -k delta
   fn += frac * ff.mu * vn;
   out.p_diss[i] += frac * ff.mu * vn * vn;
-  double* f = out.pair_force.data() + kSlotLanes * q;
-  f[0] = fn * nx;
-  f[1] = fn * ny;
-  f[2] = fn * nz;
+  double* a = out.terms.data() + kTermLanes * q;
+  double* b = a + kTermLanes * vl.pairs().index.size();
+  a[0] = fn * nx;
+  a[1] = fn * ny;
+  a[2] = fn * nz;
+  b[0] = -a[0];
+  b[1] = -a[1];
+  b[2] = -a[2];
+}
+
+// Walls on particles [begin, end): force term 2P + i and the powers. Gap =
+// distance to the wall minus d/2; the dashpot acts on the particle's
+// velocity relative to the wall, weighted as for pairs. (A particle touches
+// at most one wall: the gap is many diameters.)
+void wall_terms(const ForceField& ff, const State& s, const Walls& w, double dt, std::size_t begin,
+                std::size_t end, double* term, ForceBuffers& out) {
+  const double r = 0.5 * ff.d, hdt = 0.5 * dt;
+  for (std::size_t i = begin; i < end; ++i) {
+    double fz = 0, pw = 0, diss = out.p_diss[i];
+    const double rel = w.velocity - (s.vz[i] + hdt * s.az[i]);
+    const double gb = (s.z[i] - w.zlo) - r, gt = (w.zhi - s.z[i]) - r;
+    if (gb < ff.near) {
+      const double frac = contact_fraction(gb, rel, dt);
+      const double f = (gb < 0 ? -ff.k * gb : 0.0) + frac * ff.mu_wall * rel;
+      fz += f;
+      pw += f * w.velocity;
+      diss += frac * ff.mu_wall * rel * rel;
+    }
+    if (gt < ff.near) {
+      const double frac = contact_fraction(gt, rel, dt);
+      const double f = (gt < 0 ? ff.k * gt : 0.0) + frac * ff.mu_wall * rel;
+      fz += f;
+      pw += f * w.velocity;
+      diss += frac * ff.mu_wall * rel * rel;
+    }
+    double* t = term + kTermLanes * i;
+    t[0] = t[1] = t[3] = 0;
+    t[2] = fz;
+    out.p_diss[i] = diss;
+    out.p_wall[i] = pw;
+  }
 }
 
 // Four doubles from memory of any alignment; on x86-64-v2 two SSE registers.
 using Lanes = double __attribute__((vector_size(32), aligned(8)));
-inline const Lanes& slot(const double* pf, std::size_t q) {
-  return *reinterpret_cast<const Lanes*>(pf + kSlotLanes * q);  // vector types alias their elements
-}
+using Bits = std::int64_t __attribute__((vector_size(32), aligned(8)));
 
-// Everything gather_range reads or writes, as raw pointers: through the
-// vectors the compiler would reload each data pointer after every store.
-struct GatherKernel {
-  const std::uint32_t *row, *in_offset, *in_slot;
-  const double *pf, *z, *vz, *pz;
-  double *ax, *ay, *az, *p_diss, *p_wall;
-  double zlo, zhi, r, velocity, k, mu_wall, near, hdt, dt, inv_m, g;
+// What running_sums reads and writes.
+struct SumKernel {
+  const std::uint32_t* index;
+  const std::int64_t* carry;
+  const double* term;
+  double* sums;
 };
 
-GRANVDW_CLONES void gather_range(const GatherKernel& k, std::size_t begin, std::size_t end) {
-  const std::uint32_t *__restrict row = k.row, *__restrict in_offset = k.in_offset, *__restrict in_slot = k.in_slot;
-  const double *__restrict pf = k.pf, *__restrict z = k.z, *__restrict vz = k.vz, *__restrict pz = k.pz;
-  double *__restrict ax = k.ax, *__restrict ay = k.ay, *__restrict az = k.az;
-  double *__restrict p_diss = k.p_diss, *__restrict p_wall = k.p_wall;
-  const double zlo = k.zlo, zhi = k.zhi, r = k.r, velocity = k.velocity, stiff = k.k, mu_wall = k.mu_wall;
-  const double near = k.near, hdt = k.hdt, dt = k.dt, inv_m = k.inv_m, g = k.g;
-  for (std::size_t i = begin; i < end; ++i) {
-    Lanes f = {};  // lane 3 sums gaps: unused
-    for (std::uint32_t q = row[i]; q < row[i + 1]; ++q) f += slot(pf, q);
-    // Walls: gap = distance to the wall minus d/2; the dashpot acts on the
-    // particle's velocity relative to the wall, weighted as for pairs.
-    double fz = f[2], pw = 0, diss = p_diss[i];
-    const double rel = velocity - (vz[i] + hdt * pz[i]);
-    const double gb = (z[i] - zlo) - r, gt = (zhi - z[i]) - r;
-    if (gb < near) {
-      const double frac = contact_fraction(gb, rel, dt);
-      const double fw = (gb < 0 ? -stiff * gb : 0.0) + frac * mu_wall * rel;
-      fz += fw;
-      pw += fw * velocity;
-      diss += frac * mu_wall * rel * rel;
-    }
-    if (gt < near) {
-      const double frac = contact_fraction(gt, rel, dt);
-      const double fw = (gt < 0 ? stiff * gt : 0.0) + frac * mu_wall * rel;
-      fz += fw;
-      pw += fw * velocity;
-      diss += frac * mu_wall * rel * rel;
-    }
-    f[2] = fz;
-    for (std::uint32_t m = in_offset[i]; m < in_offset[i + 1]; ++m) f -= slot(pf, in_slot[m]);
-    ax[i] = f[0] * inv_m;
-    ay[i] = f[1] * inv_m;
-    az[i] = f[2] * inv_m - g;
-    p_diss[i] = diss;
-    p_wall[i] = pw;
-  }
+// sums[e] = the sum of the terms of e's row up to e, in row order. The carry
+// mask restarts the sum at each row's first term, so no branch depends on a
+// row's length. Lane 3 (gaps) is not used.
+inline void add_term(const SumKernel& k, Lanes& acc, std::size_t e) {
+  const Lanes t = *reinterpret_cast<const Lanes*>(k.term + kTermLanes * k.index[e]);
+  acc = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(acc) & k.carry[e]) + t;
+  *reinterpret_cast<Lanes*>(k.sums + kTermLanes * e) = acc;  // vector types alias their elements
+}
+
+// Running sums over kStreams ranges of whole rows [from[s], to[s]), advanced
+// in step: each sum is a chain of dependent adds, and independent chains
+// keep the adder busy.
+inline constexpr std::size_t kStreams = 4;
+GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, const std::size_t* to) {
+  Lanes acc[kStreams] = {};
+  std::size_t common = to[0] - from[0];
+  for (std::size_t s = 1; s < kStreams; ++s) common = std::min(common, to[s] - from[s]);
+  for (std::size_t e = 0; e < common; ++e)
+    for (std::size_t s = 0; s < kStreams; ++s) add_term(k, acc[s], from[s] + e);
+  for (std::size_t s = 0; s < kStreams; ++s)
+    for (std::size_t e = from[s] + common; e < to[s]; ++e) add_term(k, acc[s], e);
 }
 
 }  // namespace
 
-void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
+void ForceBuffers::resize(std::size_t n, std::size_t pairs, std::size_t term_refs) {
   for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
-  pair_force.resize(kSlotLanes * pairs);
+  terms.resize(kTermLanes * (2 * pairs + n));
+  sums.resize(kTermLanes * term_refs);
 }
 
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out) {
   const std::size_t n = s.size();
   const NeighborList& pairs = vl.pairs();
-  out.resize(n, pairs.index.size());
-  const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(),
-                          w.lx,       w.ly,       ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), out.pair_force.data()};
+  const std::size_t slots = pairs.index.size();
+  out.resize(n, slots, vl.terms().index.size());
+  double* action = out.terms.data();
+  const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
+                          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action, action + kTermLanes * slots};
   const std::uint32_t* off = pairs.offset.data();
-  const double* pf = out.pair_force.data();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
   // Chunks of kChunk particles and their rows' slots: a first partner's
   // slots, and so its dashpot power, stay with one thread.
 #pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks; ++c) {
+  for (std::size_t c = 0; c < chunks(n); ++c) {
     const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
     std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
     vdw_slots(kernel, off[begin], off[end]);
     for (std::size_t q = off[begin]; q < off[end]; ++q)
-      if (pf[kSlotLanes * q + 3] < ff.near) add_contact(ff, s, vl, w, dt, q, out);
+      if (action[kTermLanes * q + 3] < ff.near) add_contact(ff, s, vl, w, dt, q, out);
   }
 }
 
 void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
                    double dt, std::size_t begin, std::size_t end, ForceBuffers& out) {
-  const GatherKernel kernel{vl.pairs().offset.data(), vl.incoming().offset.data(), vl.incoming().index.data(),
-                            out.pair_force.data(), s.z.data(), s.vz.data(), s.az.data(), out.ax.data(),
-                            out.ay.data(), out.az.data(), out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi,
-                            0.5 * ff.d, w.velocity, ff.k, ff.mu_wall, ff.near, 0.5 * dt, dt, 1 / ff.m, g};
-  gather_range(kernel, begin, end);
+  const NeighborList& terms = vl.terms();
+  double* term = out.terms.data();
+  wall_terms(ff, s, w, dt, begin, end, term + kTermLanes * 2 * vl.pairs().index.size(), out);
+  std::size_t from[kStreams], to[kStreams];
+  for (std::size_t k = 0; k < kStreams; ++k) {
+    from[k] = terms.offset[begin + (end - begin) * k / kStreams];
+    to[k] = terms.offset[begin + (end - begin) * (k + 1) / kStreams];
+  }
+  running_sums(SumKernel{terms.index.data(), vl.term_carry().data(), term, out.sums.data()}, from, to);
+  const double inv_m = 1 / ff.m;
+  for (std::size_t i = begin; i < end; ++i) {
+    const double* f = out.sums.data() + kTermLanes * (terms.offset[i + 1] - 1);  // the row's total
+    out.ax[i] = f[0] * inv_m;
+    out.ay[i] = f[1] * inv_m;
+    out.az[i] = f[2] * inv_m - g;
+  }
 }
 
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out) {
   pair_forces(ff, s, vl, w, dt, out);
   const std::size_t n = s.size();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks; ++c)
+  for (std::size_t c = 0; c < chunks(n); ++c)
     gather_forces(ff, s, vl, w, g, dt, c * kChunk, std::min(n, (c + 1) * kChunk), out);
 }
 

@@ -3,6 +3,7 @@
 // gravity in one pass over a full neighbour list (physics.md 2.1-2.4).
 #include <algorithm>
 
+#include "granvdw/parallel.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
 #include "vdw.hpp"
@@ -42,21 +43,25 @@ struct ForceBuffers {
   std::vector<double> ax, ay, az;  // a^n
   std::vector<double> p_diss;      // dashpot power, each pair's charged to its first partner
   std::vector<double> p_wall;      // power the walls deliver
-  // kSlotLanes per pair slot: the force on the first partner (x, y, z), then
-  // the gap h (+inf beyond the cut-off), which marks the slots near contact.
-  // Four lanes make a slot one vector load in the gather.
-  std::vector<double> pair_force;
-  void resize(std::size_t n, std::size_t pairs);
+  // The force terms of VerletList::terms(), kTermLanes each: x, y, z, then
+  // for a pair slot's action its gap h (+inf beyond the cut-off), which marks
+  // the slots near contact. Four lanes make a term one vector load.
+  std::vector<double> terms;
+  std::vector<double> sums;  // running sums along each row of VerletList::terms()
+  void resize(std::size_t n, std::size_t pairs, std::size_t term_refs);
 };
-inline constexpr std::size_t kSlotLanes = 4;
+inline constexpr std::size_t kTermLanes = 4;
+
+// Parallel loops run over chunks of kChunk particles (the last one shorter).
+inline std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
 
 // Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
-// (pair_forces) evaluates each pair once and stores its force by slot, and
-// charges the pair dashpots' power to the first partners. Pass 2
-// (gather_forces) gives each particle the sum of its own row, the walls and,
-// minus, its reactions as second partner, in slot order: the same sums for
-// any thread count. A fused time step runs pass 2 together with the move.
+// (pair_forces) evaluates each pair once and stores its action and reaction
+// by slot, and charges the pair dashpots' power to the first partners. Pass
+// 2 (gather_forces) adds the walls and gives each particle the sum of its
+// terms, in the fixed order of its row: the same sums for any thread count.
+// A fused time step runs pass 2 together with the move.
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out);
 void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,

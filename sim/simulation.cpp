@@ -60,8 +60,6 @@ MoveKernel move_kernel(State& s, const ForceBuffers& f, const VerletList& vl, do
           vl.ref_z().data(),  dt,                 lx,                 ly,           vl.rebuild_distance2()};
 }
 
-std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
-
 }  // namespace
 
 Simulation::Simulation(const Config& config, State initial)

@@ -12,19 +12,41 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   ry_ = std::move(y);
   rz_ = std::move(z);
   build_half_neighbor_list(rx_, ry_, rz_, box, r_cut_ + skin_, pairs_);
-  // Counting sort of the pair slots by second partner; slots stay in
-  // ascending order within a row.
   const std::size_t n = rx_.size();
   owner_.resize(pairs_.index.size());
   for (std::size_t i = 0; i < n; ++i)
     std::fill(owner_.begin() + pairs_.offset[i], owner_.begin() + pairs_.offset[i + 1], static_cast<std::uint32_t>(i));
-  incoming_.offset.assign(n + 1, 0);
-  for (std::uint32_t j : pairs_.index) ++incoming_.offset[j + 1];
-  for (std::size_t j = 0; j < n; ++j) incoming_.offset[j + 1] += incoming_.offset[j];
-  incoming_.index.resize(pairs_.index.size());
-  std::vector<std::uint32_t> fill(incoming_.offset.begin(), incoming_.offset.end() - 1);
-  for (std::uint32_t q = 0; q < pairs_.index.size(); ++q) incoming_.index[fill[pairs_.index[q]]++] = q;
+  build_terms();
   ++builds_;
+}
+
+void VerletList::build_terms() {
+  const std::size_t n = rx_.size();
+  const auto pairs = static_cast<std::uint32_t>(pairs_.index.size());
+  // Counting sort of the pair slots by second partner; slots stay in
+  // ascending order within a row.
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (std::uint32_t j : pairs_.index) ++start[j + 1];
+  for (std::size_t j = 0; j < n; ++j) start[j + 1] += start[j];
+  std::vector<std::uint32_t> incoming(pairs);
+  for (std::uint32_t q = 0; q < pairs; ++q) incoming[start[pairs_.index[q]]++] = q;
+  // start[j] is now the end of j's incoming slots.
+  terms_.offset.resize(n + 1);
+  terms_.index.clear();
+  terms_.index.reserve(2 * pairs + n);
+  carry_.clear();
+  carry_.reserve(2 * pairs + n);
+  terms_.offset[0] = 0;
+  std::uint32_t in_begin = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) terms_.index.push_back(q);
+    terms_.index.push_back(2 * pairs + static_cast<std::uint32_t>(i));
+    for (std::uint32_t m = in_begin; m < start[i]; ++m) terms_.index.push_back(pairs + incoming[m]);
+    in_begin = start[i];
+    carry_.push_back(0);
+    carry_.resize(terms_.index.size(), -1);
+    terms_.offset[i + 1] = static_cast<std::uint32_t>(terms_.index.size());
+  }
 }
 
 bool VerletList::needs_rebuild(const State& s, const Box& box) const {

@@ -1,8 +1,8 @@
 #pragma once
 // Verlet list: each pair within r_cut + skin once (row i holds j > i), and
-// for every particle the pairs in which it is the second partner, so that
-// forces can be computed once per pair and still gathered per particle in a
-// fixed order (bit-identical for any thread count). Rebuilt once a particle
+// for every particle the force terms it sums, so that forces can be computed
+// once per pair and still gathered per particle in a fixed order
+// (bit-identical for any thread count). Rebuilt once a particle
 // has moved more than skin/2 since the last build; the reference positions
 // are part of the exact state, so a resumed run gets the same list.
 #include <vector>
@@ -31,10 +31,17 @@ class VerletList {
   double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
 
   const NeighborList& pairs() const { return pairs_; }        // row i: partners j > i
-  const NeighborList& incoming() const { return incoming_; }  // row j: pair slots (i, j), i < j
   // First partner (row) of each pair slot: lets the force kernel run over
   // the slots as one flat, vectorisable loop instead of short rows.
   const std::vector<std::uint32_t>& owner() const { return owner_; }
+  // Force terms, numbered for P pair slots and n particles: q < P is the
+  // force of slot q on its first partner, P + q its reaction on the second,
+  // 2P + i the walls' force on i. Row i lists i's terms in summation order:
+  // its own slots, its walls, its slots as second partner (ascending).
+  const NeighborList& terms() const { return terms_; }
+  // Per term: 0 where a particle's row starts, all bits set elsewhere; lets
+  // one flat loop sum all rows without a branch per row.
+  const std::vector<std::int64_t>& term_carry() const { return carry_; }
   const std::vector<double>& ref_x() const { return rx_; }
   const std::vector<double>& ref_y() const { return ry_; }
   const std::vector<double>& ref_z() const { return rz_; }
@@ -43,8 +50,10 @@ class VerletList {
  private:
   double r_cut_, skin_;
   std::vector<double> rx_, ry_, rz_;
-  NeighborList pairs_, incoming_;
+  NeighborList pairs_, terms_;
   std::vector<std::uint32_t> owner_;
+  std::vector<std::int64_t> carry_;
+  void build_terms();
   std::int64_t builds_ = 0;
 };
 
