@@ -16,10 +16,11 @@ namespace {
 // first order in dt (0.6 % at eps = 0.6, dt = 1e-6 s). Weighting the dashpot
 // impulse by this fraction restores second order. The spring is continuous
 // at h = 0 and needs no such care.
+// Both outcomes are formed, so that vector lanes can run it.
 inline double contact_fraction(double h, double rate, double dt) {
   const double travel = std::fabs(rate) * dt;  // gap change over the step
-  if (2 * std::fabs(h) >= travel) return h < 0 ? 1.0 : 0.0;  // no boundary within the step
-  return 0.5 - h / travel;
+  const double whole = h < 0 ? 1.0 : 0.0, part = 0.5 - h / travel;
+  return 2 * std::fabs(h) >= travel ? whole : part;  // whole: no boundary within the step
 }
 
 // Clones for AVX-512 and AVX2 machines, picked at load time, and the portable
@@ -103,36 +104,45 @@ void add_contact(const ForceField& ff, const State& s, const VerletList& vl, con
   b[2] = -a[2];
 }
 
-// Walls on particles [begin, end): force term 2P + i and the powers. Gap =
+// What wall_terms and accelerations read and write.
+struct WallKernel {
+  const double *z, *vz, *pz;
+  double *term, *p_diss, *p_wall;  // term: the wall terms 2P + i
+  double zlo, zhi, r, velocity, k, mu_wall, near, hdt, dt;
+};
+
+// Walls on particles [begin, end): their force terms and powers. Gap =
 // distance to the wall minus d/2; the dashpot acts on the particle's
 // velocity relative to the wall, weighted as for pairs. (A particle touches
 // at most one wall: the gap is many diameters.)
-void wall_terms(const ForceField& ff, const State& s, const Walls& w, double dt, std::size_t begin,
-                std::size_t end, double* term, ForceBuffers& out) {
-  const double r = 0.5 * ff.d, hdt = 0.5 * dt;
+GRANVDW_CLONES void wall_terms(const WallKernel& k, std::size_t begin, std::size_t end) {
+  const double *__restrict z = k.z, *__restrict vz = k.vz, *__restrict pz = k.pz;
+  double *__restrict term = k.term, *__restrict p_diss = k.p_diss, *__restrict p_wall = k.p_wall;
+  const double zlo = k.zlo, zhi = k.zhi, r = k.r, velocity = k.velocity, stiff = k.k, mu = k.mu_wall;
+  const double near = k.near, hdt = k.hdt, dt = k.dt;
+#pragma omp simd
   for (std::size_t i = begin; i < end; ++i) {
-    double fz = 0, pw = 0, diss = out.p_diss[i];
-    const double rel = w.velocity - (s.vz[i] + hdt * s.az[i]);
-    const double gb = (s.z[i] - w.zlo) - r, gt = (w.zhi - s.z[i]) - r;
-    if (gb < ff.near) {
-      const double frac = contact_fraction(gb, rel, dt);
-      const double f = (gb < 0 ? -ff.k * gb : 0.0) + frac * ff.mu_wall * rel;
-      fz += f;
-      pw += f * w.velocity;
-      diss += frac * ff.mu_wall * rel * rel;
+    double fz = 0, pw = 0, diss = p_diss[i];
+    const double rel = velocity - (vz[i] + hdt * pz[i]);
+    const double gb = (z[i] - zlo) - r, gt = (zhi - z[i]) - r;
+    const double frac_b = contact_fraction(gb, rel, dt), frac_t = contact_fraction(gt, rel, dt);
+    const double fb = (gb < 0 ? -stiff * gb : 0.0) + frac_b * mu * rel;
+    const double ft = (gt < 0 ? stiff * gt : 0.0) + frac_t * mu * rel;
+    if (gb < near) {
+      fz += fb;
+      pw += fb * velocity;
+      diss += frac_b * mu * rel * rel;
     }
-    if (gt < ff.near) {
-      const double frac = contact_fraction(gt, rel, dt);
-      const double f = (gt < 0 ? ff.k * gt : 0.0) + frac * ff.mu_wall * rel;
-      fz += f;
-      pw += f * w.velocity;
-      diss += frac * ff.mu_wall * rel * rel;
+    if (gt < near) {
+      fz += ft;
+      pw += ft * velocity;
+      diss += frac_t * mu * rel * rel;
     }
     double* t = term + kTermLanes * i;
     t[0] = t[1] = t[3] = 0;
     t[2] = fz;
-    out.p_diss[i] = diss;
-    out.p_wall[i] = pw;
+    p_diss[i] = diss;
+    p_wall[i] = pw;
   }
 }
 
@@ -142,25 +152,26 @@ using Bits = std::int64_t __attribute__((vector_size(32), aligned(8)));
 
 // What running_sums reads and writes.
 struct SumKernel {
-  const std::uint32_t* index;
+  const std::uint32_t *index, *row;
   const std::int64_t* carry;
   const double* term;
   double* sums;
 };
 
-// sums[e] = the sum of the terms of e's row up to e, in row order. The carry
-// mask restarts the sum at each row's first term, so no branch depends on a
-// row's length. Lane 3 (gaps) is not used.
+// sums[row] = the sum of the row's terms up to e, in row order: after the
+// row's last term, its force. The carry mask restarts the sum at each row's
+// first term, so no branch depends on a row's length. Lane 3 (gaps) is not
+// used.
 inline void add_term(const SumKernel& k, Lanes& acc, std::size_t e) {
   const Lanes t = *reinterpret_cast<const Lanes*>(k.term + kTermLanes * k.index[e]);
   acc = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(acc) & k.carry[e]) + t;
-  *reinterpret_cast<Lanes*>(k.sums + kTermLanes * e) = acc;  // vector types alias their elements
+  *reinterpret_cast<Lanes*>(k.sums + kTermLanes * k.row[e]) = acc;  // vector types alias their elements
 }
 
 // Running sums over kStreams ranges of whole rows [from[s], to[s]), advanced
-// in step: each sum is a chain of dependent adds, and independent chains
-// keep the adder busy.
-inline constexpr std::size_t kStreams = 4;
+// in step: each sum is a chain of dependent adds, and a second chain keeps
+// the adder busy (more streams ran slower: register spills).
+inline constexpr std::size_t kStreams = 2;
 GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, const std::size_t* to) {
   Lanes acc[kStreams] = {};
   std::size_t common = to[0] - from[0];
@@ -171,12 +182,26 @@ GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, co
     for (std::size_t e = from[s] + common; e < to[s]; ++e) add_term(k, acc[s], e);
 }
 
+
+// a^n of particles [begin, end) from their forces.
+GRANVDW_CLONES void accelerations(const double* __restrict sums, double inv_m, double g, double* __restrict ax,
+                                  double* __restrict ay, double* __restrict az, std::size_t begin,
+                                  std::size_t end) {
+#pragma omp simd
+  for (std::size_t i = begin; i < end; ++i) {
+    const double* f = sums + kTermLanes * i;
+    ax[i] = f[0] * inv_m;
+    ay[i] = f[1] * inv_m;
+    az[i] = f[2] * inv_m - g;
+  }
+}
+
 }  // namespace
 
-void ForceBuffers::resize(std::size_t n, std::size_t pairs, std::size_t term_refs) {
+void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
   for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
   terms.resize(kTermLanes * (2 * pairs + n));
-  sums.resize(kTermLanes * term_refs);
+  sums.resize(kTermLanes * n);
 }
 
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
@@ -184,7 +209,7 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   const std::size_t n = s.size();
   const NeighborList& pairs = vl.pairs();
   const std::size_t slots = pairs.index.size();
-  out.resize(n, slots, vl.terms().index.size());
+  out.resize(n, slots);
   double* action = out.terms.data();
   const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
                           ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action, action + kTermLanes * slots};
@@ -205,20 +230,18 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
                    double dt, std::size_t begin, std::size_t end, ForceBuffers& out) {
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
-  wall_terms(ff, s, w, dt, begin, end, term + kTermLanes * 2 * vl.pairs().index.size(), out);
+  const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * 2 * vl.pairs().index.size(),
+                         out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.k,
+                         ff.mu_wall, ff.near, 0.5 * dt, dt};
+  wall_terms(walls, begin, end);
   std::size_t from[kStreams], to[kStreams];
   for (std::size_t k = 0; k < kStreams; ++k) {
     from[k] = terms.offset[begin + (end - begin) * k / kStreams];
     to[k] = terms.offset[begin + (end - begin) * (k + 1) / kStreams];
   }
-  running_sums(SumKernel{terms.index.data(), vl.term_carry().data(), term, out.sums.data()}, from, to);
-  const double inv_m = 1 / ff.m;
-  for (std::size_t i = begin; i < end; ++i) {
-    const double* f = out.sums.data() + kTermLanes * (terms.offset[i + 1] - 1);  // the row's total
-    out.ax[i] = f[0] * inv_m;
-    out.ay[i] = f[1] * inv_m;
-    out.az[i] = f[2] * inv_m - g;
-  }
+  running_sums(SumKernel{terms.index.data(), vl.term_row().data(), vl.term_carry().data(), term, out.sums.data()},
+               from, to);
+  accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
 }
 
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,

@@ -47,8 +47,8 @@ struct ForceBuffers {
   // for a pair slot's action its gap h (+inf beyond the cut-off), which marks
   // the slots near contact. Four lanes make a term one vector load.
   std::vector<double> terms;
-  std::vector<double> sums;  // running sums along each row of VerletList::terms()
-  void resize(std::size_t n, std::size_t pairs, std::size_t term_refs);
+  std::vector<double> sums;  // kTermLanes per particle: the sum of its terms
+  void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;
 

@@ -36,6 +36,8 @@ void VerletList::build_terms() {
   terms_.index.reserve(2 * pairs + n);
   carry_.clear();
   carry_.reserve(2 * pairs + n);
+  term_row_.clear();
+  term_row_.reserve(2 * pairs + n);
   terms_.offset[0] = 0;
   std::uint32_t in_begin = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -45,6 +47,7 @@ void VerletList::build_terms() {
     in_begin = start[i];
     carry_.push_back(0);
     carry_.resize(terms_.index.size(), -1);
+    term_row_.resize(terms_.index.size(), static_cast<std::uint32_t>(i));
     terms_.offset[i + 1] = static_cast<std::uint32_t>(terms_.index.size());
   }
 }

@@ -39,9 +39,11 @@ class VerletList {
   // 2P + i the walls' force on i. Row i lists i's terms in summation order:
   // its own slots, its walls, its slots as second partner (ascending).
   const NeighborList& terms() const { return terms_; }
-  // Per term: 0 where a particle's row starts, all bits set elsewhere; lets
-  // one flat loop sum all rows without a branch per row.
+  // Per term: 0 where a particle's row starts, all bits set elsewhere, and
+  // the particle whose row it is; let one flat loop sum all rows without a
+  // branch per row.
   const std::vector<std::int64_t>& term_carry() const { return carry_; }
+  const std::vector<std::uint32_t>& term_row() const { return term_row_; }
   const std::vector<double>& ref_x() const { return rx_; }
   const std::vector<double>& ref_y() const { return ry_; }
   const std::vector<double>& ref_z() const { return rz_; }
@@ -53,6 +55,7 @@ class VerletList {
   NeighborList pairs_, terms_;
   std::vector<std::uint32_t> owner_;
   std::vector<std::int64_t> carry_;
+  std::vector<std::uint32_t> term_row_;
   void build_terms();
   std::int64_t builds_ = 0;
 };
