@@ -40,7 +40,7 @@ struct SlotKernel {
 
 // Slots [q0, q1): the vdW force of each pair within r_cut (zero beyond) on
 // both partners, and its gap, branch-free so that the pairs of many rows
-// fill the vector lanes. Contacts are left to add_contact.
+// fill the vector lanes. Contacts are left to contact_slots.
 GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q1) {
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
   const std::uint32_t *__restrict owner = k.owner, *__restrict partner = k.partner;
@@ -72,36 +72,68 @@ GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q
   }
 }
 
-// The slot q of a pair with gap below ff.near: its force again, now with
-// spring and dashpot (the same operations as vdw_slots, so the same n and
-// h), and the dashpot's power charged to the first partner.
-void add_contact(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
-                 std::size_t q, ForceBuffers& out) {
-  const std::uint32_t i = vl.owner()[q], j = vl.pairs().index[q];
-  const double hdt = 0.5 * dt;
-  const double dx = nearest_image(s.x[j] - s.x[i], 0.5 * w.lx, w.lx);
-  const double dy = nearest_image(s.y[j] - s.y[i], 0.5 * w.ly, w.ly);
-  const double dz = s.z[j] - s.z[i];
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  const double dist = std::sqrt(r2), inv = 1 / dist;
-  const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-  const double h = dist - ff.d;
-  double fn = ff.vdw.force(h);
-  const double uxi = s.vx[i] + hdt * s.ax[i], uyi = s.vy[i] + hdt * s.ay[i], uzi = s.vz[i] + hdt * s.az[i];
-  const double vn = (s.vx[j] + hdt * s.ax[j] - uxi) * nx + (s.vy[j] + hdt * s.ay[j] - uyi) * ny +
-                    (s.vz[j] + hdt * s.az[j] - uzi) * nz;
-  const double frac = contact_fraction(h, vn, dt);
-  if (h < 0) fn += ff.k * h;  // -k delta
-  fn += frac * ff.mu * vn;
-  out.p_diss[i] += frac * ff.mu * vn * vn;
-  double* a = out.terms.data() + kTermLanes * q;
-  double* b = a + kTermLanes * vl.pairs().index.size();
-  a[0] = fn * nx;
-  a[1] = fn * ny;
-  a[2] = fn * nz;
-  b[0] = -a[0];
-  b[1] = -a[1];
-  b[2] = -a[2];
+// The slots of [q0, q1) whose gap is below near, and their partners: an
+// index list the vector loop of contact_slots can gather through (GCC does
+// not vectorise a gather through a gathered index). Returns their number.
+// Branch-free: one in twelve slots or so is near, at random.
+struct NearList {
+  std::uint32_t *slot, *first, *second;
+};
+std::size_t near_slots(const double* __restrict action, const std::uint32_t* __restrict owner,
+                       const std::uint32_t* __restrict partner, double near, std::size_t q0, std::size_t q1,
+                       const NearList& list) {
+  std::uint32_t *__restrict slot = list.slot, *__restrict first = list.first, *__restrict second = list.second;
+  std::size_t m = 0;
+  for (std::size_t q = q0; q < q1; ++q) {
+    slot[m] = static_cast<std::uint32_t>(q);
+    first[m] = owner[q];
+    second[m] = partner[q];
+    m += action[kTermLanes * q + 3] < near;
+  }
+  return m;
+}
+
+// What contact_slots reads.
+struct ContactKernel {
+  const double *x, *y, *z, *vx, *vy, *vz, *px, *py, *pz;  // p: a^{n-1}
+  double lx, ly, d, k, mu, hdt, dt;
+  Vdw::Uniform vdw;
+};
+
+// The listed pairs near contact: their force on the first partner again,
+// now with spring and dashpot (the same operations as vdw_slots, so the same
+// n and h), and the dashpot's power, into out[0..3][e]. A vector loop
+// cannot store into the slots themselves (no scatter before AVX-512).
+GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, std::size_t m,
+                                  double* const* out) {
+  const std::uint32_t *__restrict first = list.first, *__restrict second = list.second;
+  const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
+  const double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
+  const double *__restrict px = k.px, *__restrict py = k.py, *__restrict pz = k.pz;
+  double *__restrict fx = out[0], *__restrict fy = out[1], *__restrict fz = out[2], *__restrict power = out[3];
+  const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, d = k.d, stiff = k.k, mu = k.mu;
+  const double hdt = k.hdt, dt = k.dt;
+  const Vdw::Uniform vdw = k.vdw;
+#pragma omp simd
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::uint32_t i = first[e], j = second[e];
+    const double dx = nearest_image(x[j] - x[i], hx, lx), dy = nearest_image(y[j] - y[i], hy, ly);
+    const double dz = z[j] - z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double dist = std::sqrt(r2), inv = 1 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    const double h = dist - d;
+    const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
+    const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
+                      (vz[j] + hdt * pz[j] - uzi) * nz;
+    const double frac = contact_fraction(h, vn, dt);
+    const double attract = vdw.force(h), spring = attract + stiff * h;  // -k delta
+    const double fn = (h < 0 ? spring : attract) + frac * mu * vn;
+    fx[e] = fn * nx;
+    fy[e] = fn * ny;
+    fz[e] = fn * nz;
+    power[e] = frac * mu * vn * vn;
+  }
 }
 
 // What wall_terms and accelerations read and write.
@@ -202,6 +234,8 @@ void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
   for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
   terms.resize(kTermLanes * (2 * pairs + n));
   sums.resize(kTermLanes * n);
+  for (auto* v : {&near_slot, &near_first, &near_second}) v->resize(pairs);
+  for (auto* v : {&near_fx, &near_fy, &near_fz, &near_power}) v->resize(pairs);
 }
 
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
@@ -213,16 +247,33 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   double* action = out.terms.data();
   const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
                           ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action, action + kTermLanes * slots};
+  const ContactKernel contacts{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
+                               s.ax.data(), s.ay.data(), s.az.data(), w.lx,        w.ly,        ff.d,
+                               ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
   const std::uint32_t* off = pairs.offset.data();
+  const std::uint32_t* owner = vl.owner().data();
   // Chunks of kChunk particles and their rows' slots: a first partner's
-  // slots, and so its dashpot power, stay with one thread.
+  // slots, and so its dashpot power, stay with one thread. A chunk's list
+  // of near slots goes where its slots are in the scratch buffers.
 #pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c) {
     const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
-    std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
     vdw_slots(kernel, off[begin], off[end]);
-    for (std::size_t q = off[begin]; q < off[end]; ++q)
-      if (action[kTermLanes * q + 3] < ff.near) add_contact(ff, s, vl, w, dt, q, out);
+    const NearList list{out.near_slot.data() + off[begin], out.near_first.data() + off[begin],
+                        out.near_second.data() + off[begin]};
+    double* const result[4] = {out.near_fx.data() + off[begin], out.near_fy.data() + off[begin],
+                               out.near_fz.data() + off[begin], out.near_power.data() + off[begin]};
+    const std::size_t m = near_slots(action, owner, pairs.index.data(), ff.near, off[begin], off[end], list);
+    contact_slots(contacts, list, m, result);
+    std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
+    for (std::size_t e = 0; e < m; ++e) {
+      double *a = action + kTermLanes * list.slot[e], *b = a + kTermLanes * slots;
+      for (std::size_t c = 0; c < 3; ++c) {
+        a[c] = result[c][e];
+        b[c] = -a[c];
+      }
+      out.p_diss[list.first[e]] += result[3][e];
+    }
   }
 }
 

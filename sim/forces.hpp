@@ -48,6 +48,10 @@ struct ForceBuffers {
   // the slots near contact. Four lanes make a term one vector load.
   std::vector<double> terms;
   std::vector<double> sums;  // kTermLanes per particle: the sum of its terms
+  // Scratch, one per slot: the slots near contact, their partners, forces
+  // and dashpot power.
+  std::vector<std::uint32_t> near_slot, near_first, near_second;
+  std::vector<double> near_fx, near_fy, near_fz, near_power;
   void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;
