@@ -82,13 +82,15 @@ struct NearList {
 std::size_t near_slots(const double* __restrict action, const std::uint32_t* __restrict owner,
                        const std::uint32_t* __restrict partner, double near, std::size_t q0, std::size_t q1,
                        const NearList& list) {
-  std::uint32_t *__restrict slot = list.slot, *__restrict first = list.first, *__restrict second = list.second;
+  std::uint32_t* __restrict slot = list.slot;
   std::size_t m = 0;
   for (std::size_t q = q0; q < q1; ++q) {
     slot[m] = static_cast<std::uint32_t>(q);
-    first[m] = owner[q];
-    second[m] = partner[q];
     m += action[kTermLanes * q + 3] < near;
+  }
+  for (std::size_t e = 0; e < m; ++e) {
+    list.first[e] = owner[slot[e]];
+    list.second[e] = partner[slot[e]];
   }
   return m;
 }
