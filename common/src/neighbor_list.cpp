@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <omp.h>
 
 #include "granvdw/error.hpp"
@@ -79,6 +80,36 @@ int CellGrid::neighbor_cells(std::size_t c, std::size_t out[27]) const {
   return k;
 }
 
+int CellGrid::neighbor_particles(std::size_t c, std::span<const std::uint32_t> out[27]) const {
+  const int ix = static_cast<int>(c % nx_);
+  const int iy = static_cast<int>((c / nx_) % ny_);
+  const int iz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
+  int ox[3], oy[3];
+  const int nox = periodic_offsets(nx_, ox), noy = periodic_offsets(ny_, oy);
+  const bool row = nx_ >= 3 && ix >= 1 && ix <= nx_ - 2;  // cells ix - 1 .. ix + 1 are adjacent in memory
+  auto span = [&](std::size_t first, std::size_t last) {  // particles of cells [first, last)
+    return std::span<const std::uint32_t>(sorted_.data() + start_[first], sorted_.data() + start_[last]);
+  };
+  int k = 0;
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int jz = iz + dz;
+    if (jz < 0 || jz >= nz_) continue;
+    for (int b = 0; b < noy; ++b) {
+      const int jy = (iy + oy[b] + ny_) % ny_;
+      const std::size_t base = (static_cast<std::size_t>(jz) * ny_ + jy) * nx_;
+      if (row) {
+        out[k++] = span(base + ix - 1, base + ix + 2);
+        continue;
+      }
+      for (int a = 0; a < nox; ++a) {
+        const std::size_t jx = static_cast<std::size_t>((ix + ox[a] + nx_) % nx_);
+        out[k++] = span(base + jx, base + jx + 1);
+      }
+    }
+  }
+  return k;
+}
+
 namespace {
 
 void build_list(std::span<const double> x, std::span<const double> y, std::span<const double> z,
@@ -86,7 +117,7 @@ void build_list(std::span<const double> x, std::span<const double> y, std::span<
   const std::size_t n = x.size();
   CellGrid grid;
   grid.build(x, y, z, box, cutoff);
-  const double rc2 = cutoff * cutoff;
+  const double rc2 = cutoff * cutoff, hx = 0.5 * box.lx, hy = 0.5 * box.ly;
 
   // One pass: each thread collects the rows of a contiguous block of
   // particles, then copies them into place; rows do not depend on the split.
@@ -99,21 +130,36 @@ void build_list(std::span<const double> x, std::span<const double> y, std::span<
     const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
     std::vector<std::uint32_t> rows;
     rows.reserve(16 * (last - first));
+    std::span<const std::uint32_t> near[27];
+    int nc = 0;
+    std::size_t cell = SIZE_MAX;  // none yet
     for (std::size_t i = first; i < last; ++i) {
+      if (grid.cell_of(i) != cell) {  // neighbours in memory often share a cell
+        cell = grid.cell_of(i);
+        nc = grid.neighbor_particles(cell, near);
+      }
       const std::size_t row_start = rows.size();
-      std::size_t cells[27];
-      const int nc = grid.neighbor_cells(grid.cell_of(i), cells);
+      std::size_t candidates = 0;
+      for (int k = 0; k < nc; ++k) candidates += near[k].size();
+      rows.resize(row_start + candidates);
+      // Branch-free: whether a candidate is a neighbour is as good as random.
+      std::uint32_t* row = rows.data() + row_start;
+      std::size_t m = 0;
       const double xi = x[i], yi = y[i], zi = z[i];
       for (int k = 0; k < nc; ++k)
-        for (std::uint32_t j : grid.particles(cells[k])) {
-          if (j == i || (half && j < i)) continue;
+        for (std::uint32_t j : near[k]) {
           double dx = x[j] - xi, dy = y[j] - yi;
           const double dz = z[j] - zi;
-          box.minimum_image(dx, dy);
-          if (dx * dx + dy * dy + dz * dz < rc2) rows.push_back(j);
+          // Box::minimum_image as selects
+          const double below_x = dx < -hx ? -box.lx : 0.0, below_y = dy < -hy ? -box.ly : 0.0;
+          dx -= dx > hx ? box.lx : below_x;
+          dy -= dy > hy ? box.ly : below_y;
+          row[m] = j;
+          m += (dx * dx + dy * dy + dz * dz < rc2) & (j != i) & (!half || j > i);
         }
+      rows.resize(row_start + m);
       std::sort(rows.begin() + static_cast<std::ptrdiff_t>(row_start), rows.end());
-      count[i] = static_cast<std::uint32_t>(rows.size() - row_start);
+      count[i] = static_cast<std::uint32_t>(m);
     }
 #pragma omp barrier
 #pragma omp single

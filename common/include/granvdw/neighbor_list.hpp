@@ -42,6 +42,9 @@ class CellGrid {
   }
   // The distinct cells adjacent to (and including) c, periodic in x and y.
   int neighbor_cells(std::size_t c, std::size_t out[27]) const;
+  // The particles of those cells, as few spans: three cells in a row along
+  // x are one span unless the row wraps around the box.
+  int neighbor_particles(std::size_t c, std::span<const std::uint32_t> out[27]) const;
 
  private:
   int nx_ = 0, ny_ = 0, nz_ = 0;
