@@ -35,7 +35,7 @@ struct SlotKernel {
   const std::uint32_t *owner, *partner;
   double lx, ly, rc2, d;
   Vdw::Uniform vdw;
-  double *action, *reaction;  // force terms q and P + q
+  double* action;  // force terms q
 };
 
 // Slots [q0, q1): the vdW force of each pair within r_cut (zero beyond) on
@@ -44,7 +44,7 @@ struct SlotKernel {
 GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q1) {
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
   const std::uint32_t *__restrict owner = k.owner, *__restrict partner = k.partner;
-  double *__restrict action = k.action, *__restrict reaction = k.reaction;
+  double* __restrict action = k.action;
   const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, rc2 = k.rc2, d = k.d;
   const Vdw::Uniform vdw = k.vdw;
   constexpr double kFar = std::numeric_limits<double>::infinity();
@@ -60,15 +60,11 @@ GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q
     const double fn = vdw.force(h);  // along n: towards j
     const double fx = in ? fn * (dx * inv) : 0.0, fy = in ? fn * (dy * inv) : 0.0;
     const double fz = in ? fn * (dz * inv) : 0.0;
-    double *a = action + kTermLanes * q, *b = reaction + kTermLanes * q;
+    double* a = action + kTermLanes * q;
     a[0] = fx;
     a[1] = fy;
     a[2] = fz;
     a[3] = in ? h : kFar;
-    b[0] = -fx;
-    b[1] = -fy;
-    b[2] = -fz;
-    b[3] = 0;
   }
 }
 
@@ -141,7 +137,7 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
 // What wall_terms and accelerations read and write.
 struct WallKernel {
   const double *z, *vz, *pz;
-  double *term, *p_diss, *p_wall;  // term: the wall terms 2P + i
+  double *term, *p_diss, *p_wall;  // term: the wall terms P + i
   double zlo, zhi, r, velocity, k, mu_wall, near, hdt, dt;
 };
 
@@ -187,18 +183,20 @@ using Bits = std::int64_t __attribute__((vector_size(32), aligned(8)));
 // What running_sums reads and writes.
 struct SumKernel {
   const std::uint32_t *index, *row;
-  const std::int64_t* carry;
   const double* term;
   double* sums;
 };
 
 // sums[row] = the sum of the row's terms up to e, in row order: after the
-// row's last term, its force. The carry mask restarts the sum at each row's
-// first term, so no branch depends on a row's length. Lane 3 (gaps) is not
-// used.
+// row's last term, its force. Masks from the entry's flags restart the sum
+// at a row's first term and negate a reaction (exactly: the sign bit), so no
+// branch depends on a row's length. Lane 3 (gaps) is not used.
 inline void add_term(const SumKernel& k, Lanes& acc, std::size_t e) {
-  const Lanes t = *reinterpret_cast<const Lanes*>(k.term + kTermLanes * k.index[e]);
-  acc = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(acc) & k.carry[e]) + t;
+  const std::uint32_t entry = k.index[e];
+  const Bits t = *reinterpret_cast<const Bits*>(k.term + kTermLanes * (entry & VerletList::kTermBits));
+  const std::int64_t carry = static_cast<std::int64_t>(entry >> 31) - 1;  // kRowStart: 0, else all ones
+  const std::int64_t sign = static_cast<std::int64_t>(entry & VerletList::kNegate) << 33;  // bit 30 -> 63
+  acc = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(acc) & carry) + reinterpret_cast<Lanes>(t ^ sign);
   *reinterpret_cast<Lanes*>(k.sums + kTermLanes * k.row[e]) = acc;  // vector types alias their elements
 }
 
@@ -234,7 +232,7 @@ GRANVDW_CLONES void accelerations(const double* __restrict sums, double inv_m, d
 
 void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
   for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
-  terms.resize(kTermLanes * (2 * pairs + n));
+  terms.resize(kTermLanes * (pairs + n));
   sums.resize(kTermLanes * n);
   for (auto* v : {&near_slot, &near_first, &near_second}) v->resize(pairs);
   for (auto* v : {&near_fx, &near_fy, &near_fz, &near_power}) v->resize(pairs);
@@ -248,7 +246,7 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   out.resize(n, slots);
   double* action = out.terms.data();
   const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
-                          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action, action + kTermLanes * slots};
+                          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
   const ContactKernel contacts{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
                                s.ax.data(), s.ay.data(), s.az.data(), w.lx,        w.ly,        ff.d,
                                ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
@@ -269,11 +267,8 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
     contact_slots(contacts, list, m, result);
     std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
     for (std::size_t e = 0; e < m; ++e) {
-      double *a = action + kTermLanes * list.slot[e], *b = a + kTermLanes * slots;
-      for (std::size_t c = 0; c < 3; ++c) {
-        a[c] = result[c][e];
-        b[c] = -a[c];
-      }
+      double* a = action + kTermLanes * list.slot[e];
+      for (std::size_t c = 0; c < 3; ++c) a[c] = result[c][e];
       out.p_diss[list.first[e]] += result[3][e];
     }
   }
@@ -283,7 +278,7 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
                    double dt, std::size_t begin, std::size_t end, ForceBuffers& out) {
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
-  const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * 2 * vl.pairs().index.size(),
+  const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
                          out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.k,
                          ff.mu_wall, ff.near, 0.5 * dt, dt};
   wall_terms(walls, begin, end);
@@ -292,8 +287,7 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
     from[k] = terms.offset[begin + (end - begin) * k / kStreams];
     to[k] = terms.offset[begin + (end - begin) * (k + 1) / kStreams];
   }
-  running_sums(SumKernel{terms.index.data(), vl.term_row().data(), vl.term_carry().data(), term, out.sums.data()},
-               from, to);
+  running_sums(SumKernel{terms.index.data(), vl.term_row().data(), term, out.sums.data()}, from, to);
   accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
 }
 

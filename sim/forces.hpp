@@ -44,8 +44,8 @@ struct ForceBuffers {
   std::vector<double> p_diss;      // dashpot power, each pair's charged to its first partner
   std::vector<double> p_wall;      // power the walls deliver
   // The force terms of VerletList::terms(), kTermLanes each: x, y, z, then
-  // for a pair slot's action its gap h (+inf beyond the cut-off), which marks
-  // the slots near contact. Four lanes make a term one vector load.
+  // for a pair slot its gap h (+inf beyond the cut-off), which marks the
+  // slots near contact. Four lanes make a term one vector load.
   std::vector<double> terms;
   std::vector<double> sums;  // kTermLanes per particle: the sum of its terms
   // Scratch, one per slot: the slots near contact, their partners, forces
@@ -61,8 +61,8 @@ inline std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
 
 // Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
-// (pair_forces) evaluates each pair once and stores its action and reaction
-// by slot, and charges the pair dashpots' power to the first partners. Pass
+// (pair_forces) evaluates each pair once and stores its force by slot, and
+// charges the pair dashpots' power to the first partners. Pass
 // 2 (gather_forces) adds the walls and gives each particle the sum of its
 // terms, in the fixed order of its row: the same sums for any thread count.
 // A fused time step runs pass 2 together with the move.

@@ -34,19 +34,16 @@ void VerletList::build_terms() {
   terms_.offset.resize(n + 1);
   terms_.index.clear();
   terms_.index.reserve(2 * pairs + n);
-  carry_.clear();
-  carry_.reserve(2 * pairs + n);
   term_row_.clear();
   term_row_.reserve(2 * pairs + n);
   terms_.offset[0] = 0;
   std::uint32_t in_begin = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) terms_.index.push_back(q);
-    terms_.index.push_back(2 * pairs + static_cast<std::uint32_t>(i));
-    for (std::uint32_t m = in_begin; m < start[i]; ++m) terms_.index.push_back(pairs + incoming[m]);
+    terms_.index.push_back(pairs + static_cast<std::uint32_t>(i));
+    for (std::uint32_t m = in_begin; m < start[i]; ++m) terms_.index.push_back(incoming[m] | kNegate);
     in_begin = start[i];
-    carry_.push_back(0);
-    carry_.resize(terms_.index.size(), -1);
+    terms_.index[terms_.offset[i]] |= kRowStart;
     term_row_.resize(terms_.index.size(), static_cast<std::uint32_t>(i));
     terms_.offset[i + 1] = static_cast<std::uint32_t>(terms_.index.size());
   }

@@ -35,15 +35,14 @@ class VerletList {
   // the slots as one flat, vectorisable loop instead of short rows.
   const std::vector<std::uint32_t>& owner() const { return owner_; }
   // Force terms, numbered for P pair slots and n particles: q < P is the
-  // force of slot q on its first partner, P + q its reaction on the second,
-  // 2P + i the walls' force on i. Row i lists i's terms in summation order:
-  // its own slots, its walls, its slots as second partner (ascending).
+  // force of slot q on its first partner, P + i the walls' force on i. Row i
+  // lists i's terms in summation order: its own slots, its walls, its slots
+  // as second partner (ascending, negated). Each entry is a term number with
+  // the flags below, so that one flat loop sums all rows without a branch
+  // per row.
+  static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
   const NeighborList& terms() const { return terms_; }
-  // Per term: 0 where a particle's row starts, all bits set elsewhere, and
-  // the particle whose row it is; let one flat loop sum all rows without a
-  // branch per row.
-  const std::vector<std::int64_t>& term_carry() const { return carry_; }
-  const std::vector<std::uint32_t>& term_row() const { return term_row_; }
+  const std::vector<std::uint32_t>& term_row() const { return term_row_; }  // whose row an entry is in
   const std::vector<double>& ref_x() const { return rx_; }
   const std::vector<double>& ref_y() const { return ry_; }
   const std::vector<double>& ref_z() const { return rz_; }
@@ -54,7 +53,6 @@ class VerletList {
   std::vector<double> rx_, ry_, rz_;
   NeighborList pairs_, terms_;
   std::vector<std::uint32_t> owner_;
-  std::vector<std::int64_t> carry_;
   std::vector<std::uint32_t> term_row_;
   void build_terms();
   std::int64_t builds_ = 0;
