@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "granvdw/error.hpp"
 #include "granvdw/neighbor_list.hpp"
@@ -60,11 +61,18 @@ MoveKernel move_kernel(State& s, const ForceBuffers& f, const VerletList& vl, do
           vl.ref_z().data(),  dt,                 lx,                 ly,           vl.rebuild_distance2()};
 }
 
+// The walls stroke within [-A, A] and [L - A, L + A] and act on centres
+// closer than d/2 + near; a margin of 0.01 d covers rounding.
+WallReach wall_reach(const Params& p, const ForceField& ff) {
+  const double reach = std::fabs(p.amplitude) + 0.5 * p.d + ff.near + 0.01 * p.d;
+  return {reach, p.L - reach};
+}
+
 }  // namespace
 
 Simulation::Simulation(const Config& config, State initial)
     : p_(derive(config)), ff_(p_), drive_{p_.amplitude, p_.omega, p_.L}, s_(std::move(initial)),
-      verlet_(ff_.r_cut, config.neighbor.skin * p_.d) {
+      verlet_(ff_.r_cut, config.neighbor.skin * p_.d, wall_reach(p_, ff_)) {
 }
 
 Box Simulation::box() const {

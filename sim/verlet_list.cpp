@@ -40,7 +40,11 @@ void VerletList::build_terms() {
   std::uint32_t in_begin = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) terms_.index.push_back(q);
-    terms_.index.push_back(pairs + static_cast<std::uint32_t>(i));
+    // Within a build a particle moves less than skin/2 (else it triggers the
+    // next). A row has at least one term, so that its sum is written.
+    const bool walls = rz_[i] - 0.5 * skin_ < walls_.low || rz_[i] + 0.5 * skin_ > walls_.high;
+    if (walls || (terms_.index.size() == terms_.offset[i] && in_begin == start[i]))
+      terms_.index.push_back(pairs + static_cast<std::uint32_t>(i));
     for (std::uint32_t m = in_begin; m < start[i]; ++m) terms_.index.push_back(incoming[m] | kNegate);
     in_begin = start[i];
     terms_.index[terms_.offset[i]] |= kRowStart;

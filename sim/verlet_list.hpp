@@ -5,6 +5,7 @@
 // (bit-identical for any thread count). Rebuilt once a particle
 // has moved more than skin/2 since the last build; the reference positions
 // are part of the exact state, so a resumed run gets the same list.
+#include <limits>
 #include <vector>
 
 #include "granvdw/neighbor_list.hpp"
@@ -12,9 +13,16 @@
 
 namespace granvdw {
 
+// Heights beyond which the walls may act on a particle: a centre below low
+// or above high may come within the contact range of a wall. By default
+// everywhere.
+struct WallReach {
+  double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
+};
+
 class VerletList {
  public:
-  VerletList(double r_cut, double skin) : r_cut_(r_cut), skin_(skin) {}
+  VerletList(double r_cut, double skin, WallReach walls = {}) : r_cut_(r_cut), skin_(skin), walls_(walls) {}
 
   // No list yet, or some particle moved more than skin/2 since the build.
   bool needs_rebuild(const State& s, const Box& box) const;
@@ -36,8 +44,9 @@ class VerletList {
   const std::vector<std::uint32_t>& owner() const { return owner_; }
   // Force terms, numbered for P pair slots and n particles: q < P is the
   // force of slot q on its first partner, P + i the walls' force on i. Row i
-  // lists i's terms in summation order: its own slots, its walls, its slots
-  // as second partner (ascending, negated). Each entry is a term number with
+  // lists i's terms in summation order: its own slots, its walls (if they can
+  // reach it before the next build, or the row would be empty; else they are
+  // zero), its slots as second partner (ascending, negated). Each entry is a term number with
   // the flags below, so that one flat loop sums all rows without a branch
   // per row.
   static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
@@ -50,6 +59,7 @@ class VerletList {
 
  private:
   double r_cut_, skin_;
+  WallReach walls_;
   std::vector<double> rx_, ry_, rz_;
   NeighborList pairs_, terms_;
   std::vector<std::uint32_t> owner_;
