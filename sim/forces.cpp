@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace granvdw {
 namespace {
@@ -134,45 +135,45 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
   }
 }
 
-// What wall_terms and accelerations read and write.
+// What wall_terms reads and writes.
 struct WallKernel {
   const double *z, *vz, *pz;
   double *term, *p_diss, *p_wall;  // term: the wall terms P + i
   double zlo, zhi, r, velocity, k, mu_wall, near, hdt, dt;
 };
 
-// Walls on particles [begin, end): their force terms and powers. Gap =
-// distance to the wall minus d/2; the dashpot acts on the particle's
-// velocity relative to the wall, weighted as for pairs. (A particle touches
-// at most one wall: the gap is many diameters.)
-GRANVDW_CLONES void wall_terms(const WallKernel& k, std::size_t begin, std::size_t end) {
-  const double *__restrict z = k.z, *__restrict vz = k.vz, *__restrict pz = k.pz;
-  double *__restrict term = k.term, *__restrict p_diss = k.p_diss, *__restrict p_wall = k.p_wall;
-  const double zlo = k.zlo, zhi = k.zhi, r = k.r, velocity = k.velocity, stiff = k.k, mu = k.mu_wall;
-  const double near = k.near, hdt = k.hdt, dt = k.dt;
-#pragma omp simd
-  for (std::size_t i = begin; i < end; ++i) {
-    double fz = 0, pw = 0, diss = p_diss[i];
-    const double rel = velocity - (vz[i] + hdt * pz[i]);
-    const double gb = (z[i] - zlo) - r, gt = (zhi - z[i]) - r;
-    const double frac_b = contact_fraction(gb, rel, dt), frac_t = contact_fraction(gt, rel, dt);
-    const double fb = (gb < 0 ? -stiff * gb : 0.0) + frac_b * mu * rel;
-    const double ft = (gt < 0 ? stiff * gt : 0.0) + frac_t * mu * rel;
-    if (gb < near) {
-      fz += fb;
-      pw += fb * velocity;
-      diss += frac_b * mu * rel * rel;
-    }
-    if (gt < near) {
-      fz += ft;
-      pw += ft * velocity;
-      diss += frac_t * mu * rel * rel;
-    }
-    double* t = term + kTermLanes * i;
-    t[0] = t[1] = t[3] = 0;
-    t[2] = fz;
-    p_diss[i] = diss;
-    p_wall[i] = pw;
+// Walls on particle i, near one: its force term and powers. Gap = distance
+// to the wall minus d/2; the dashpot acts on the particle's velocity
+// relative to the wall, weighted as for pairs.
+void wall_contact(const WallKernel& k, std::size_t i, double gb, double gt) {
+  double fz = 0, pw = 0, diss = k.p_diss[i];
+  const double rel = k.velocity - (k.vz[i] + k.hdt * k.pz[i]);
+  if (gb < k.near) {
+    const double frac = contact_fraction(gb, rel, k.dt);
+    const double f = (gb < 0 ? -k.k * gb : 0.0) + frac * k.mu_wall * rel;
+    fz += f;
+    pw += f * k.velocity;
+    diss += frac * k.mu_wall * rel * rel;
+  }
+  if (gt < k.near) {
+    const double frac = contact_fraction(gt, rel, k.dt);
+    const double f = (gt < 0 ? k.k * gt : 0.0) + frac * k.mu_wall * rel;
+    fz += f;
+    pw += f * k.velocity;
+    diss += frac * k.mu_wall * rel * rel;
+  }
+  k.term[kTermLanes * i + 2] = fz;
+  k.p_diss[i] = diss;
+  k.p_wall[i] = pw;
+}
+
+// Wall terms of the listed particles (those whose rows hold one): zero but
+// for the few near a wall, a branch rarely taken.
+void wall_terms(const WallKernel& k, std::span<const std::uint32_t> rows) {
+  for (const std::uint32_t i : rows) {
+    std::fill_n(k.term + kTermLanes * i, kTermLanes, 0.0);
+    const double gb = (k.z[i] - k.zlo) - k.r, gt = (k.zhi - k.z[i]) - k.r;
+    if (gb < k.near || gt < k.near) wall_contact(k, i, gb, gt);
   }
 }
 
@@ -281,7 +282,10 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
   const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
                          out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.k,
                          ff.mu_wall, ff.near, 0.5 * dt, dt};
-  wall_terms(walls, begin, end);
+  std::fill(out.p_wall.begin() + begin, out.p_wall.begin() + end, 0.0);
+  const std::vector<std::uint32_t>& reached = vl.wall_rows();
+  const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
+  wall_terms(walls, {first, std::lower_bound(first, reached.end(), end)});
   std::size_t from[kStreams], to[kStreams];
   for (std::size_t k = 0; k < kStreams; ++k) {
     from[k] = terms.offset[begin + (end - begin) * k / kStreams];

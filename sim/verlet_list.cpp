@@ -36,6 +36,7 @@ void VerletList::build_terms() {
   terms_.index.reserve(2 * pairs + n);
   term_row_.clear();
   term_row_.reserve(2 * pairs + n);
+  wall_rows_.clear();
   terms_.offset[0] = 0;
   std::uint32_t in_begin = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -43,8 +44,10 @@ void VerletList::build_terms() {
     // Within a build a particle moves less than skin/2 (else it triggers the
     // next). A row has at least one term, so that its sum is written.
     const bool walls = rz_[i] - 0.5 * skin_ < walls_.low || rz_[i] + 0.5 * skin_ > walls_.high;
-    if (walls || (terms_.index.size() == terms_.offset[i] && in_begin == start[i]))
+    if (walls || (terms_.index.size() == terms_.offset[i] && in_begin == start[i])) {
       terms_.index.push_back(pairs + static_cast<std::uint32_t>(i));
+      wall_rows_.push_back(static_cast<std::uint32_t>(i));
+    }
     for (std::uint32_t m = in_begin; m < start[i]; ++m) terms_.index.push_back(incoming[m] | kNegate);
     in_begin = start[i];
     terms_.index[terms_.offset[i]] |= kRowStart;

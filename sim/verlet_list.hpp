@@ -52,6 +52,7 @@ class VerletList {
   static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
   const NeighborList& terms() const { return terms_; }
   const std::vector<std::uint32_t>& term_row() const { return term_row_; }  // whose row an entry is in
+  const std::vector<std::uint32_t>& wall_rows() const { return wall_rows_; }  // rows with a wall term, ascending
   const std::vector<double>& ref_x() const { return rx_; }
   const std::vector<double>& ref_y() const { return ry_; }
   const std::vector<double>& ref_z() const { return rz_; }
@@ -63,7 +64,7 @@ class VerletList {
   std::vector<double> rx_, ry_, rz_;
   NeighborList pairs_, terms_;
   std::vector<std::uint32_t> owner_;
-  std::vector<std::uint32_t> term_row_;
+  std::vector<std::uint32_t> term_row_, wall_rows_;
   void build_terms();
   std::int64_t builds_ = 0;
 };
