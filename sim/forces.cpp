@@ -253,12 +253,12 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
                                ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
   const std::uint32_t* off = pairs.offset.data();
   const std::uint32_t* owner = vl.owner().data();
-  // Chunks of kChunk particles and their rows' slots: a first partner's
+  // Chunks of particles and their rows' slots: a first partner's
   // slots, and so its dashpot power, stay with one thread. A chunk's list
   // of near slots goes where its slots are in the scratch buffers.
 #pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c) {
-    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
+    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
     vdw_slots(kernel, off[begin], off[end]);
     const NearList list{out.near_slot.data() + off[begin], out.near_first.data() + off[begin],
                         out.near_second.data() + off[begin]};
@@ -301,7 +301,7 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c)
-    gather_forces(ff, s, vl, w, g, dt, c * kChunk, std::min(n, (c + 1) * kChunk), out);
+    gather_forces(ff, s, vl, w, g, dt, c * kStepChunk, std::min(n, (c + 1) * kStepChunk), out);
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

@@ -56,8 +56,13 @@ struct ForceBuffers {
 };
 inline constexpr std::size_t kTermLanes = 4;
 
-// Parallel loops run over chunks of kChunk particles (the last one shorter).
-inline std::size_t chunks(std::size_t n) { return (n + kChunk - 1) / kChunk; }
+// The force and move loops run over chunks of kStepChunk particles (the
+// last one shorter), scheduled round robin. Each chunk pays the set-up and
+// tails of several vector loops, hence larger than kChunk (4 % faster on
+// cluster16 than 256); 18 chunks of the thesis system still spread a dense
+// plug over two threads.
+inline constexpr std::size_t kStepChunk = 1024;
+inline std::size_t chunks(std::size_t n) { return (n + kStepChunk - 1) / kStepChunk; }
 
 // Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1

@@ -158,7 +158,7 @@ void Simulation::advance(bool measure) {
   // chunk's data is still in cache.
 #pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c) {
-    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
+    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
     gather_forces(ff_, s_, verlet_, w, g, p_.dt, begin, end, f_);
     stale = move_range(mover, begin, end) || stale;
   }
@@ -213,7 +213,7 @@ void Simulation::move() {
   bool stale = false;
 #pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c)
-    stale = move_range(mover, c * kChunk, std::min(n, (c + 1) * kChunk)) || stale;
+    stale = move_range(mover, c * kStepChunk, std::min(n, (c + 1) * kStepChunk)) || stale;
   finish_step(stale);
 }
 
