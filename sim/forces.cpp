@@ -216,8 +216,8 @@ GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, co
 }
 
 
-// a^n of particles [begin, end) from their forces.
-GRANVDW_CLONES void accelerations(const double* __restrict sums, double inv_m, double g, double* __restrict ax,
+// a^n of particles [begin, end) from their forces (as the move forms them).
+void accelerations(const double* __restrict sums, double inv_m, double g, double* __restrict ax,
                                   double* __restrict ay, double* __restrict az, std::size_t begin,
                                   std::size_t end) {
 #pragma omp simd
@@ -275,8 +275,8 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   }
 }
 
-void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
-                   double dt, std::size_t begin, std::size_t end, ForceBuffers& out) {
+void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                   std::size_t begin, std::size_t end, ForceBuffers& out) {
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
   const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
@@ -292,7 +292,6 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
     to[k] = terms.offset[begin + (end - begin) * (k + 1) / kStreams];
   }
   running_sums(SumKernel{terms.index.data(), vl.term_row().data(), term, out.sums.data()}, from, to);
-  accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
 }
 
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
@@ -300,8 +299,11 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
   pair_forces(ff, s, vl, w, dt, out);
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks(n); ++c)
-    gather_forces(ff, s, vl, w, g, dt, c * kStepChunk, std::min(n, (c + 1) * kStepChunk), out);
+  for (std::size_t c = 0; c < chunks(n); ++c) {
+    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
+    gather_forces(ff, s, vl, w, dt, begin, end, out);
+    accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
+  }
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

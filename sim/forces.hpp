@@ -47,7 +47,7 @@ struct ForceBuffers {
   // for a pair slot its gap h (+inf beyond the cut-off), which marks the
   // slots near contact. Four lanes make a term one vector load.
   std::vector<double> terms;
-  std::vector<double> sums;  // kTermLanes per particle: the sum of its terms
+  std::vector<double> sums;  // kTermLanes per particle: the force on it, the sum of its terms
   // Scratch, one per slot: the slots near contact, their partners, forces
   // and dashpot power.
   std::vector<std::uint32_t> near_slot, near_first, near_second;
@@ -64,17 +64,19 @@ inline constexpr std::size_t kTermLanes = 4;
 inline constexpr std::size_t kStepChunk = 1024;
 inline std::size_t chunks(std::size_t n) { return (n + kStepChunk - 1) / kStepChunk; }
 
-// Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
+// Forces F(r^n, u^n) with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
 // (pair_forces) evaluates each pair once and stores its force by slot, and
-// charges the pair dashpots' power to the first partners. Pass
-// 2 (gather_forces) adds the walls and gives each particle the sum of its
-// terms, in the fixed order of its row: the same sums for any thread count.
-// A fused time step runs pass 2 together with the move.
+// charges the pair dashpots' power to the first partners. Pass 2
+// (gather_forces, for a range of particles) adds the walls and gives each
+// particle the sum of its terms (ForceBuffers::sums), in the fixed order of
+// its row: the same sums for any thread count. A fused time step runs pass 2
+// together with the move, which forms a^n; compute_accelerations forms it
+// for a measured step.
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out);
-void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
-                   double dt, std::size_t begin, std::size_t end, ForceBuffers& out);
+void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                   std::size_t begin, std::size_t end, ForceBuffers& out);
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out);
 

@@ -11,14 +11,15 @@ namespace granvdw {
 
 namespace {
 
-// v^{n+1/2} = v^{n-1/2} + dt a^n, r^{n+1} = r^n + dt v^{n+1/2}, wrapped in x, y,
-// for particles [begin, end); returns whether one left its Verlet-list reach.
-// (a^n becomes the state's a^{n-1} by a buffer swap after the loop, not a
-// copy.) Branch-free, so that it vectorises; cloned like the force kernels.
+// a^n = F^n/m - g from the summed forces, v^{n+1/2} = v^{n-1/2} + dt a^n,
+// r^{n+1} = r^n + dt v^{n+1/2}, wrapped in x, y, for particles [begin, end);
+// returns whether one left its Verlet-list reach. (a^n becomes the state's
+// a^{n-1} by a buffer swap after the loop, not a copy.) Branch-free, so that
+// it vectorises; cloned like the force kernels.
 struct MoveKernel {
-  double *x, *y, *z, *vx, *vy, *vz, *diss, *work;
-  const double *ax, *ay, *az, *pd, *pw, *rx, *ry, *rz;
-  double dt, lx, ly, limit2;
+  double *x, *y, *z, *vx, *vy, *vz, *diss, *work, *ax, *ay, *az;
+  const double *force, *pd, *pw, *rx, *ry, *rz;
+  double dt, lx, ly, limit2, inv_m, g;
 };
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(const MoveKernel& k, std::size_t begin,
@@ -26,14 +27,20 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
   double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
   double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
   double *__restrict diss = k.diss, *__restrict work = k.work;
-  const double *__restrict ax = k.ax, *__restrict ay = k.ay, *__restrict az = k.az;
-  const double *__restrict pd = k.pd, *__restrict pw = k.pw;
+  double *__restrict ax = k.ax, *__restrict ay = k.ay, *__restrict az = k.az;
+  const double *__restrict force = k.force, *__restrict pd = k.pd, *__restrict pw = k.pw;
   const double *__restrict rx = k.rx, *__restrict ry = k.ry, *__restrict rz = k.rz;
   const double dt = k.dt, lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, limit2 = k.limit2;
+  const double inv_m = k.inv_m, g = k.g;
   int stale = 0;
 #pragma omp simd reduction(| : stale)
   for (std::size_t i = begin; i < end; ++i) {
-    const double ux = vx[i] + dt * ax[i], uy = vy[i] + dt * ay[i], uz = vz[i] + dt * az[i];
+    const double* f = force + kTermLanes * i;
+    const double a_x = f[0] * inv_m, a_y = f[1] * inv_m, a_z = f[2] * inv_m - g;
+    ax[i] = a_x;
+    ay[i] = a_y;
+    az[i] = a_z;
+    const double ux = vx[i] + dt * a_x, uy = vy[i] + dt * a_y, uz = vz[i] + dt * a_z;
     double px = x[i] + dt * ux, py = y[i] + dt * uy;
     const double pz = z[i] + dt * uz;
     const double over_x = px >= lx ? -lx : 0.0, over_y = py >= ly ? -ly : 0.0;
@@ -54,11 +61,11 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
   return stale != 0;
 }
 
-MoveKernel move_kernel(State& s, const ForceBuffers& f, const VerletList& vl, double dt, double lx, double ly) {
-  return {s.x.data(),         s.y.data(),         s.z.data(),         s.vx.data(),  s.vy.data(),
-          s.vz.data(),        s.dissipated.data(), s.wall_work.data(), f.ax.data(),  f.ay.data(),
-          f.az.data(),        f.p_diss.data(),    f.p_wall.data(),    vl.ref_x().data(), vl.ref_y().data(),
-          vl.ref_z().data(),  dt,                 lx,                 ly,           vl.rebuild_distance2()};
+MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Params& p, double g) {
+  return {s.x.data(),    s.y.data(),  s.z.data(),  s.vx.data(),       s.vy.data(),       s.vz.data(),
+          s.dissipated.data(), s.wall_work.data(), f.ax.data(), f.ay.data(), f.az.data(),
+          f.sums.data(), f.p_diss.data(), f.p_wall.data(), vl.ref_x().data(), vl.ref_y().data(), vl.ref_z().data(),
+          p.dt,          p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
 }
 
 // The walls stroke within [-A, A] and [L - A, L + A] and act on centres
@@ -151,15 +158,14 @@ void Simulation::advance(bool measure) {
   update_list(w);
   pair_forces(ff_, s_, verlet_, w, p_.dt, f_);
   const std::size_t n = s_.size();
-  const double g = gravity(time());
-  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
+  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   bool stale = false;
-  // Per chunk of particles: their accelerations, then their move, while the
-  // chunk's data is still in cache.
+  // Per chunk of particles: their forces, then their move, while the chunk's
+  // data is still in cache.
 #pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c) {
     const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
-    gather_forces(ff_, s_, verlet_, w, g, p_.dt, begin, end, f_);
+    gather_forces(ff_, s_, verlet_, w, p_.dt, begin, end, f_);
     stale = move_range(mover, begin, end) || stale;
   }
   finish_step(stale);
@@ -209,7 +215,8 @@ void Simulation::compute(bool measure) {
 
 void Simulation::move() {
   const std::size_t n = s_.size();
-  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_.dt, p_.lx, p_.ly);
+  // Recomputes a^n from the forces as compute() did (the same operations).
+  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   bool stale = false;
 #pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
   for (std::size_t c = 0; c < chunks(n); ++c)
