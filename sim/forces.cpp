@@ -16,8 +16,8 @@ namespace {
 // restitution depend on the contact's phase relative to the time grid at
 // first order in dt (0.6 % at eps = 0.6, dt = 1e-6 s). Weighting the dashpot
 // impulse by this fraction restores second order. The spring is continuous
-// at h = 0 and needs no such care.
-// Both outcomes are formed, so that vector lanes can run it.
+// at h = 0 and needs no such care. Both outcomes are formed, so that vector
+// lanes can run it.
 inline double contact_fraction(double h, double rate, double dt) {
   const double travel = std::fabs(rate) * dt;  // gap change over the step
   const double whole = h < 0 ? 1.0 : 0.0, part = 0.5 - h / travel;
@@ -30,7 +30,7 @@ inline double contact_fraction(double h, double rate, double dt) {
 #define GRANVDW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 
 // What the vdW pass over slots reads, copied into locals in the kernel so
-// that its stores through pf cannot be taken to change them.
+// that its stores through action cannot be taken to change them.
 struct SlotKernel {
   const double *x, *y, *z;
   const std::uint32_t *owner, *partner;
@@ -40,7 +40,7 @@ struct SlotKernel {
 };
 
 // Slots [q0, q1): the vdW force of each pair within r_cut (zero beyond) on
-// both partners, and its gap, branch-free so that the pairs of many rows
+// its first partner, and its gap, branch-free so that the pairs of many rows
 // fill the vector lanes. Contacts are left to contact_slots.
 GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q1) {
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
@@ -215,11 +215,9 @@ GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, co
     for (std::size_t e = from[s] + common; e < to[s]; ++e) add_term(k, acc[s], e);
 }
 
-
 // a^n of particles [begin, end) from their forces (as the move forms them).
 void accelerations(const double* __restrict sums, double inv_m, double g, double* __restrict ax,
-                                  double* __restrict ay, double* __restrict az, std::size_t begin,
-                                  std::size_t end) {
+                   double* __restrict ay, double* __restrict az, std::size_t begin, std::size_t end) {
 #pragma omp simd
   for (std::size_t i = begin; i < end; ++i) {
     const double* f = sums + kTermLanes * i;

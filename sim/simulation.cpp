@@ -62,10 +62,11 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
 }
 
 MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Params& p, double g) {
-  return {s.x.data(),    s.y.data(),  s.z.data(),  s.vx.data(),       s.vy.data(),       s.vz.data(),
+  return {s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
           s.dissipated.data(), s.wall_work.data(), f.ax.data(), f.ay.data(), f.az.data(),
-          f.sums.data(), f.p_diss.data(), f.p_wall.data(), vl.ref_x().data(), vl.ref_y().data(), vl.ref_z().data(),
-          p.dt,          p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
+          f.sums.data(), f.p_diss.data(), f.p_wall.data(),
+          vl.ref_x().data(), vl.ref_y().data(), vl.ref_z().data(),
+          p.dt,        p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
 }
 
 // The walls stroke within [-A, A] and [L - A, L + A] and act on centres

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
 
 namespace granvdw {
@@ -22,6 +23,7 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
 
 void VerletList::build_terms() {
   const std::size_t n = rx_.size();
+  if (pairs_.index.size() + n > kTermBits) fail("Verlet list", "too many pairs to number their force terms");
   const auto pairs = static_cast<std::uint32_t>(pairs_.index.size());
   // Counting sort of the pair slots by second partner; slots stay in
   // ascending order within a row.
