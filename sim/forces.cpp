@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 
 namespace granvdw {
 namespace {
@@ -14,114 +16,292 @@ namespace {
 // restitution depend on the contact's phase relative to the time grid at
 // first order in dt (0.6 % at eps = 0.6, dt = 1e-6 s). Weighting the dashpot
 // impulse by this fraction restores second order. The spring is continuous
-// at h = 0 and needs no such care.
+// at h = 0 and needs no such care. Both outcomes are formed, so that vector
+// lanes can run it.
 inline double contact_fraction(double h, double rate, double dt) {
   const double travel = std::fabs(rate) * dt;  // gap change over the step
-  if (2 * std::fabs(h) >= travel) return h < 0 ? 1.0 : 0.0;  // no boundary within the step
-  return 0.5 - h / travel;
+  const double whole = h < 0 ? 1.0 : 0.0, part = 0.5 - h / travel;
+  return 2 * std::fabs(h) >= travel ? whole : part;  // whole: no boundary within the step
+}
+
+// Clones for AVX-512 and AVX2 machines, picked at load time, and the portable
+// baseline: without FMA contraction every clone rounds alike, so the choice
+// does not change results.
+#define GRANVDW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+
+// What the vdW pass over slots reads, copied into locals in the kernel so
+// that its stores through action cannot be taken to change them.
+struct SlotKernel {
+  const double *x, *y, *z;
+  const std::uint32_t *owner, *partner;
+  double lx, ly, rc2, d;
+  Vdw::Uniform vdw;
+  double* action;  // force terms q
+};
+
+// Slots [q0, q1): the vdW force of each pair within r_cut (zero beyond) on
+// its first partner, and its gap, branch-free so that the pairs of many rows
+// fill the vector lanes. Contacts are left to contact_slots.
+GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q1) {
+  const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
+  const std::uint32_t *__restrict owner = k.owner, *__restrict partner = k.partner;
+  double* __restrict action = k.action;
+  const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, rc2 = k.rc2, d = k.d;
+  const Vdw::Uniform vdw = k.vdw;
+  constexpr double kFar = std::numeric_limits<double>::infinity();
+#pragma omp simd
+  for (std::size_t q = q0; q < q1; ++q) {
+    const std::uint32_t i = owner[q], j = partner[q];
+    const double dx = nearest_image(x[j] - x[i], hx, lx), dy = nearest_image(y[j] - y[i], hy, ly);
+    const double dz = z[j] - z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const bool in = r2 < rc2;
+    const double dist = std::sqrt(r2), inv = 1 / dist;
+    const double h = dist - d;
+    const double fn = vdw.force(h);  // along n: towards j
+    const double fx = in ? fn * (dx * inv) : 0.0, fy = in ? fn * (dy * inv) : 0.0;
+    const double fz = in ? fn * (dz * inv) : 0.0;
+    double* a = action + kTermLanes * q;
+    a[0] = fx;
+    a[1] = fy;
+    a[2] = fz;
+    a[3] = in ? h : kFar;
+  }
+}
+
+// The slots of [q0, q1) whose gap is below near, and their partners: an
+// index list the vector loop of contact_slots can gather through (GCC does
+// not vectorise a gather through a gathered index). Returns their number.
+// Branch-free: one in twelve slots or so is near, at random.
+struct NearList {
+  std::uint32_t *slot, *first, *second;
+};
+std::size_t near_slots(const double* __restrict action, const std::uint32_t* __restrict owner,
+                       const std::uint32_t* __restrict partner, double near, std::size_t q0, std::size_t q1,
+                       const NearList& list) {
+  std::uint32_t* __restrict slot = list.slot;
+  std::size_t m = 0;
+  for (std::size_t q = q0; q < q1; ++q) {
+    slot[m] = static_cast<std::uint32_t>(q);
+    m += action[kTermLanes * q + 3] < near;
+  }
+  for (std::size_t e = 0; e < m; ++e) {
+    list.first[e] = owner[slot[e]];
+    list.second[e] = partner[slot[e]];
+  }
+  return m;
+}
+
+// What contact_slots reads.
+struct ContactKernel {
+  const double *x, *y, *z, *vx, *vy, *vz, *px, *py, *pz;  // p: a^{n-1}
+  double lx, ly, d, k, mu, hdt, dt;
+  Vdw::Uniform vdw;
+};
+
+// The listed pairs near contact: their force on the first partner again,
+// now with spring and dashpot (the same operations as vdw_slots, so the same
+// n and h), and the dashpot's power, into out[0..3][e]. A vector loop
+// cannot store into the slots themselves (no scatter before AVX-512).
+GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, std::size_t m,
+                                  double* const* out) {
+  const std::uint32_t *__restrict first = list.first, *__restrict second = list.second;
+  const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
+  const double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
+  const double *__restrict px = k.px, *__restrict py = k.py, *__restrict pz = k.pz;
+  double *__restrict fx = out[0], *__restrict fy = out[1], *__restrict fz = out[2], *__restrict power = out[3];
+  const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, d = k.d, stiff = k.k, mu = k.mu;
+  const double hdt = k.hdt, dt = k.dt;
+  const Vdw::Uniform vdw = k.vdw;
+#pragma omp simd
+  for (std::size_t e = 0; e < m; ++e) {
+    const std::uint32_t i = first[e], j = second[e];
+    const double dx = nearest_image(x[j] - x[i], hx, lx), dy = nearest_image(y[j] - y[i], hy, ly);
+    const double dz = z[j] - z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double dist = std::sqrt(r2), inv = 1 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    const double h = dist - d;
+    const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
+    const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
+                      (vz[j] + hdt * pz[j] - uzi) * nz;
+    const double frac = contact_fraction(h, vn, dt);
+    const double attract = vdw.force(h), spring = attract + stiff * h;  // -k delta
+    const double fn = (h < 0 ? spring : attract) + frac * mu * vn;
+    fx[e] = fn * nx;
+    fy[e] = fn * ny;
+    fz[e] = fn * nz;
+    power[e] = frac * mu * vn * vn;
+  }
+}
+
+// What wall_terms reads and writes.
+struct WallKernel {
+  const double *z, *vz, *pz;
+  double *term, *p_diss, *p_wall;  // term: the wall terms P + i
+  double zlo, zhi, r, velocity, k, mu_wall, near, hdt, dt;
+};
+
+// Walls on particle i, near one: its force term and powers. Gap = distance
+// to the wall minus d/2; the dashpot acts on the particle's velocity
+// relative to the wall, weighted as for pairs.
+void wall_contact(const WallKernel& k, std::size_t i, double gb, double gt) {
+  double fz = 0, pw = 0, diss = k.p_diss[i];
+  const double rel = k.velocity - (k.vz[i] + k.hdt * k.pz[i]);
+  if (gb < k.near) {
+    const double frac = contact_fraction(gb, rel, k.dt);
+    const double f = (gb < 0 ? -k.k * gb : 0.0) + frac * k.mu_wall * rel;
+    fz += f;
+    pw += f * k.velocity;
+    diss += frac * k.mu_wall * rel * rel;
+  }
+  if (gt < k.near) {
+    const double frac = contact_fraction(gt, rel, k.dt);
+    const double f = (gt < 0 ? k.k * gt : 0.0) + frac * k.mu_wall * rel;
+    fz += f;
+    pw += f * k.velocity;
+    diss += frac * k.mu_wall * rel * rel;
+  }
+  k.term[kTermLanes * i + 2] = fz;
+  k.p_diss[i] = diss;
+  k.p_wall[i] = pw;
+}
+
+// Wall terms of the listed particles (those whose rows hold one): zero but
+// for the few near a wall, a branch rarely taken.
+void wall_terms(const WallKernel& k, std::span<const std::uint32_t> rows) {
+  for (const std::uint32_t i : rows) {
+    std::fill_n(k.term + kTermLanes * i, kTermLanes, 0.0);
+    const double gb = (k.z[i] - k.zlo) - k.r, gt = (k.zhi - k.z[i]) - k.r;
+    if (gb < k.near || gt < k.near) wall_contact(k, i, gb, gt);
+  }
+}
+
+// Four doubles from memory of any alignment; on x86-64-v2 two SSE registers.
+using Lanes = double __attribute__((vector_size(32), aligned(8)));
+using Bits = std::int64_t __attribute__((vector_size(32), aligned(8)));
+
+// What running_sums reads and writes.
+struct SumKernel {
+  const std::uint32_t *index, *row;
+  const double* term;
+  double* sums;
+};
+
+// sums[row] = the sum of the row's terms up to e, in row order: after the
+// row's last term, its force. Masks from the entry's flags restart the sum
+// at a row's first term and negate a reaction (exactly: the sign bit), so no
+// branch depends on a row's length. Lane 3 (gaps) is not used.
+inline void add_term(const SumKernel& k, Lanes& acc, std::size_t e) {
+  const std::uint32_t entry = k.index[e];
+  const Bits t = *reinterpret_cast<const Bits*>(k.term + kTermLanes * (entry & VerletList::kTermBits));
+  const std::int64_t carry = static_cast<std::int64_t>(entry >> 31) - 1;  // kRowStart: 0, else all ones
+  const std::int64_t sign = static_cast<std::int64_t>(entry & VerletList::kNegate) << 33;  // bit 30 -> 63
+  acc = reinterpret_cast<Lanes>(reinterpret_cast<Bits>(acc) & carry) + reinterpret_cast<Lanes>(t ^ sign);
+  *reinterpret_cast<Lanes*>(k.sums + kTermLanes * k.row[e]) = acc;  // vector types alias their elements
+}
+
+// Running sums over kStreams ranges of whole rows [from[s], to[s]), advanced
+// in step: each sum is a chain of dependent adds, and a second chain keeps
+// the adder busy (more streams ran slower: register spills).
+inline constexpr std::size_t kStreams = 2;
+GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, const std::size_t* to) {
+  Lanes acc[kStreams] = {};
+  std::size_t common = to[0] - from[0];
+  for (std::size_t s = 1; s < kStreams; ++s) common = std::min(common, to[s] - from[s]);
+  for (std::size_t e = 0; e < common; ++e)
+    for (std::size_t s = 0; s < kStreams; ++s) add_term(k, acc[s], from[s] + e);
+  for (std::size_t s = 0; s < kStreams; ++s)
+    for (std::size_t e = from[s] + common; e < to[s]; ++e) add_term(k, acc[s], e);
+}
+
+// a^n of particles [begin, end) from their forces (as the move forms them).
+void accelerations(const double* __restrict sums, double inv_m, double g, double* __restrict ax,
+                   double* __restrict ay, double* __restrict az, std::size_t begin, std::size_t end) {
+#pragma omp simd
+  for (std::size_t i = begin; i < end; ++i) {
+    const double* f = sums + kTermLanes * i;
+    ax[i] = f[0] * inv_m;
+    ay[i] = f[1] * inv_m;
+    az[i] = f[2] * inv_m - g;
+  }
 }
 
 }  // namespace
 
 void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
   for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
-  pair_force.resize(3 * pairs);
+  terms.resize(kTermLanes * (pairs + n));
+  sums.resize(kTermLanes * n);
+  for (auto* v : {&near_slot, &near_first, &near_second}) v->resize(pairs);
+  for (auto* v : {&near_fx, &near_fy, &near_fz, &near_power}) v->resize(pairs);
 }
 
-void pair_and_wall_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
-                          double dt, ForceBuffers& out) {
+void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                 ForceBuffers& out) {
   const std::size_t n = s.size();
   const NeighborList& pairs = vl.pairs();
-  out.resize(n, pairs.index.size());
-  const double* x = s.x.data();
-  const double* y = s.y.data();
-  const double* z = s.z.data();
-  const double* vx = s.vx.data();
-  const double* vy = s.vy.data();
-  const double* vz = s.vz.data();
-  const double* px = s.ax.data();
-  const double* py = s.ay.data();
-  const double* pz = s.az.data();
-  const double hdt = 0.5 * dt, r = 0.5 * ff.d;
-  const double rc2 = ff.r_cut * ff.r_cut, d = ff.d, k = ff.k, mu = ff.mu, near = ff.near;
-  const double hx = 0.5 * w.lx, hy = 0.5 * w.ly;
+  const std::size_t slots = pairs.index.size();
+  out.resize(n, slots);
+  double* action = out.terms.data();
+  const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
+                          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
+  const ContactKernel contacts{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
+                               s.ax.data(), s.ay.data(), s.az.data(), w.lx,        w.ly,        ff.d,
+                               ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
   const std::uint32_t* off = pairs.offset.data();
-  const std::uint32_t* idx = pairs.index.data();
-  double* pf = out.pair_force.data();
-  double* ax = out.ax.data();
-  double* ay = out.ay.data();
-  double* az = out.az.data();
-
-#pragma omp parallel for schedule(static, kChunk) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
-    double fx = 0, fy = 0, fz = 0, diss = 0;
-    for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) {
-      const std::uint32_t j = idx[q];
-      double dx = x[j] - x[i], dy = y[j] - y[i];
-      const double dz = z[j] - z[i];
-      dx -= dx > hx ? w.lx : (dx < -hx ? -w.lx : 0.0);
-      dy -= dy > hy ? w.ly : (dy < -hy ? -w.ly : 0.0);
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      double* f = pf + 3 * static_cast<std::size_t>(q);
-      if (r2 >= rc2) {
-        f[0] = f[1] = f[2] = 0;
-        continue;
-      }
-      const double dist = std::sqrt(r2), inv = 1 / dist;
-      const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-      const double h = dist - d;
-      double fn = ff.vdw.force(h);  // along n: towards j
-      if (h < near) {
-        const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
-                          (vz[j] + hdt * pz[j] - uzi) * nz;
-        const double frac = contact_fraction(h, vn, dt);
-        if (h < 0) fn += k * h;  // -k delta
-        fn += frac * mu * vn;
-        diss += frac * mu * vn * vn;
-      }
-      f[0] = fn * nx;
-      f[1] = fn * ny;
-      f[2] = fn * nz;
-      fx += f[0];
-      fy += f[1];
-      fz += f[2];
+  const std::uint32_t* owner = vl.owner().data();
+  // Chunks of particles and their rows' slots: a first partner's
+  // slots, and so its dashpot power, stay with one thread. A chunk's list
+  // of near slots goes where its slots are in the scratch buffers.
+#pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
+  for (std::size_t c = 0; c < chunks(n); ++c) {
+    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
+    vdw_slots(kernel, off[begin], off[end]);
+    const NearList list{out.near_slot.data() + off[begin], out.near_first.data() + off[begin],
+                        out.near_second.data() + off[begin]};
+    double* const result[4] = {out.near_fx.data() + off[begin], out.near_fy.data() + off[begin],
+                               out.near_fz.data() + off[begin], out.near_power.data() + off[begin]};
+    const std::size_t m = near_slots(action, owner, pairs.index.data(), ff.near, off[begin], off[end], list);
+    contact_slots(contacts, list, m, result);
+    std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
+    for (std::size_t e = 0; e < m; ++e) {
+      double* a = action + kTermLanes * list.slot[e];
+      for (std::size_t c = 0; c < 3; ++c) a[c] = result[c][e];
+      out.p_diss[list.first[e]] += result[3][e];
     }
-    // Walls: gap = distance to the wall minus d/2; the dashpot acts on the
-    // particle's velocity relative to the wall, weighted as for pairs.
-    double pw = 0;
-    const double rel = w.velocity - uzi;
-    const double gb = (z[i] - w.zlo) - r, gt = (w.zhi - z[i]) - r;
-    if (gb < near) {
-      const double frac = contact_fraction(gb, rel, dt);
-      const double f = (gb < 0 ? -k * gb : 0.0) + frac * ff.mu_wall * rel;
-      fz += f;
-      pw += f * w.velocity;
-      diss += frac * ff.mu_wall * rel * rel;
-    }
-    if (gt < near) {
-      const double frac = contact_fraction(gt, rel, dt);
-      const double f = (gt < 0 ? k * gt : 0.0) + frac * ff.mu_wall * rel;
-      fz += f;
-      pw += f * w.velocity;
-      diss += frac * ff.mu_wall * rel * rel;
-    }
-    ax[i] = fx;
-    ay[i] = fy;
-    az[i] = fz;
-    out.p_diss[i] = diss;
-    out.p_wall[i] = pw;
   }
+}
 
+void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                   std::size_t begin, std::size_t end, ForceBuffers& out) {
+  const NeighborList& terms = vl.terms();
+  double* term = out.terms.data();
+  const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
+                         out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.k,
+                         ff.mu_wall, ff.near, 0.5 * dt, dt};
+  std::fill(out.p_wall.begin() + begin, out.p_wall.begin() + end, 0.0);
+  const std::vector<std::uint32_t>& reached = vl.wall_rows();
+  const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
+  wall_terms(walls, {first, std::lower_bound(first, reached.end(), end)});
+  std::size_t from[kStreams], to[kStreams];
+  for (std::size_t k = 0; k < kStreams; ++k) {
+    from[k] = terms.offset[begin + (end - begin) * k / kStreams];
+    to[k] = terms.offset[begin + (end - begin) * (k + 1) / kStreams];
+  }
+  running_sums(SumKernel{terms.index.data(), vl.term_row().data(), term, out.sums.data()}, from, to);
 }
 
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out) {
-  pair_and_wall_forces(ff, s, vl, w, dt, out);
+  pair_forces(ff, s, vl, w, dt, out);
   const std::size_t n = s.size();
-  const double inv_m = 1 / ff.m;
-#pragma omp parallel for schedule(static, kChunk) if (n >= kMinParallel)
-  for (std::size_t j = 0; j < n; ++j) gather_acceleration(vl, j, inv_m, g, out);
+#pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
+  for (std::size_t c = 0; c < chunks(n); ++c) {
+    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
+    gather_forces(ff, s, vl, w, dt, begin, end, out);
+    accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
+  }
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

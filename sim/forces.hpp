@@ -3,6 +3,7 @@
 // gravity in one pass over a full neighbour list (physics.md 2.1-2.4).
 #include <algorithm>
 
+#include "granvdw/parallel.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
 #include "vdw.hpp"
@@ -25,6 +26,13 @@ struct ForceField {
   ForceField() = default;
 };
 
+// Minimum image of a coordinate difference (|dx| < 1.5 l), rounding as
+// Box::minimum_image, as two selects that vector lanes can run.
+inline double nearest_image(double dx, double half, double l) {
+  const double below = dx < -half ? -l : 0.0;
+  return dx - (dx > half ? l : below);
+}
+
 struct Walls {
   double zlo, zhi, velocity;
   double lx, ly;
@@ -35,35 +43,42 @@ struct ForceBuffers {
   std::vector<double> ax, ay, az;  // a^n
   std::vector<double> p_diss;      // dashpot power, each pair's charged to its first partner
   std::vector<double> p_wall;      // power the walls deliver
-  std::vector<double> pair_force;  // 3 per pair slot: force on the first partner
+  // The force terms of VerletList::terms(), kTermLanes each: x, y, z, then
+  // for a pair slot its gap h (+inf beyond the cut-off), which marks the
+  // slots near contact. Four lanes make a term one vector load.
+  std::vector<double> terms;
+  std::vector<double> sums;  // kTermLanes per particle: the force on it, the sum of its terms
+  // Scratch, one per slot: the slots near contact, their partners, forces
+  // and dashpot power.
+  std::vector<std::uint32_t> near_slot, near_first, near_second;
+  std::vector<double> near_fx, near_fy, near_fz, near_power;
   void resize(std::size_t n, std::size_t pairs);
 };
+inline constexpr std::size_t kTermLanes = 4;
 
-// Accelerations a^n = F(r^n, u^n)/m with the dashpot velocity predicted as
+// The force and move loops run over chunks of kStepChunk particles (the
+// last one shorter), scheduled round robin. Each chunk pays the set-up and
+// tails of several vector loops, hence larger than kChunk (4 % faster on
+// cluster16 than 256); 18 chunks of the thesis system still spread a dense
+// plug over two threads.
+inline constexpr std::size_t kStepChunk = 1024;
+inline std::size_t chunks(std::size_t n) { return (n + kStepChunk - 1) / kStepChunk; }
+
+// Forces F(r^n, u^n) with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
-// evaluates each pair once, stores its force, keeps the first partner's sum
-// and adds the walls; pass 2 (gather_acceleration) lets each second partner
-// collect its reactions in slot order. A fused time step runs pass 2
-// together with the move.
-void pair_and_wall_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
-                          double dt, ForceBuffers& out);
+// (pair_forces) evaluates each pair once and stores its force by slot, and
+// charges the pair dashpots' power to the first partners. Pass 2
+// (gather_forces, for a range of particles) adds the walls and gives each
+// particle the sum of its terms (ForceBuffers::sums), in the fixed order of
+// its row: the same sums for any thread count. A fused time step runs pass 2
+// together with the move, which forms a^n; compute_accelerations forms it
+// for a measured step.
+void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                 ForceBuffers& out);
+void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                   std::size_t begin, std::size_t end, ForceBuffers& out);
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out);
-
-inline void gather_acceleration(const VerletList& vl, std::size_t j, double inv_m, double g, ForceBuffers& out) {
-  const NeighborList& in = vl.incoming();
-  const double* pf = out.pair_force.data();
-  double fx = out.ax[j], fy = out.ay[j], fz = out.az[j];
-  for (std::uint32_t k = in.offset[j]; k < in.offset[j + 1]; ++k) {
-    const double* f = pf + 3 * static_cast<std::size_t>(in.index[k]);
-    fx -= f[0];
-    fy -= f[1];
-    fz -= f[2];
-  }
-  out.ax[j] = fx * inv_m;
-  out.ay[j] = fy * inv_m;
-  out.az[j] = fz * inv_m - g;
-}
 
 // What thermo output reports about the configuration r^n.
 struct Contacts {

@@ -1,10 +1,11 @@
 #pragma once
 // Verlet list: each pair within r_cut + skin once (row i holds j > i), and
-// for every particle the pairs in which it is the second partner, so that
-// forces can be computed once per pair and still gathered per particle in a
-// fixed order (bit-identical for any thread count). Rebuilt once a particle
+// for every particle the force terms it sums, so that forces can be computed
+// once per pair and still gathered per particle in a fixed order
+// (bit-identical for any thread count). Rebuilt once a particle
 // has moved more than skin/2 since the last build; the reference positions
 // are part of the exact state, so a resumed run gets the same list.
+#include <limits>
 #include <vector>
 
 #include "granvdw/neighbor_list.hpp"
@@ -12,9 +13,16 @@
 
 namespace granvdw {
 
+// Heights beyond which the walls may act on a particle: a centre below low
+// or above high may come within the contact range of a wall. By default
+// everywhere.
+struct WallReach {
+  double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
+};
+
 class VerletList {
  public:
-  VerletList(double r_cut, double skin) : r_cut_(r_cut), skin_(skin) {}
+  VerletList(double r_cut, double skin, WallReach walls = {}) : r_cut_(r_cut), skin_(skin), walls_(walls) {}
 
   // No list yet, or some particle moved more than skin/2 since the build.
   bool needs_rebuild(const State& s, const Box& box) const;
@@ -31,7 +39,20 @@ class VerletList {
   double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
 
   const NeighborList& pairs() const { return pairs_; }        // row i: partners j > i
-  const NeighborList& incoming() const { return incoming_; }  // row j: pair slots (i, j), i < j
+  // First partner (row) of each pair slot: lets the force kernel run over
+  // the slots as one flat, vectorisable loop instead of short rows.
+  const std::vector<std::uint32_t>& owner() const { return owner_; }
+  // Force terms, numbered for P pair slots and n particles: q < P is the
+  // force of slot q on its first partner, P + i the walls' force on i. Row i
+  // lists i's terms in summation order: its own slots, its walls (if they can
+  // reach it before the next build, or the row would be empty; else they are
+  // zero), its slots as second partner (ascending, negated). Each entry is a term number with
+  // the flags below, so that one flat loop sums all rows without a branch
+  // per row.
+  static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
+  const NeighborList& terms() const { return terms_; }
+  const std::vector<std::uint32_t>& term_row() const { return term_row_; }  // whose row an entry is in
+  const std::vector<std::uint32_t>& wall_rows() const { return wall_rows_; }  // rows with a wall term, ascending
   const std::vector<double>& ref_x() const { return rx_; }
   const std::vector<double>& ref_y() const { return ry_; }
   const std::vector<double>& ref_z() const { return rz_; }
@@ -39,8 +60,12 @@ class VerletList {
 
  private:
   double r_cut_, skin_;
+  WallReach walls_;
   std::vector<double> rx_, ry_, rz_;
-  NeighborList pairs_, incoming_;
+  NeighborList pairs_, terms_;
+  std::vector<std::uint32_t> owner_;
+  std::vector<std::uint32_t> term_row_, wall_rows_;
+  void build_terms();
   std::int64_t builds_ = 0;
 };
 
