@@ -1,5 +1,6 @@
 add_library(granvdw_sim STATIC
   checkpoint.cpp
+  chunks.cpp
   forces.cpp
   init.cpp
   progress.cpp

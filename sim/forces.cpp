@@ -254,9 +254,7 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   // Chunks of particles and their rows' slots: a first partner's
   // slots, and so its dashpot power, stay with one thread. A chunk's list
   // of near slots goes where its slots are in the scratch buffers.
-#pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks(n); ++c) {
-    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
+  out.pair_ranges.run(n, [&](std::size_t begin, std::size_t end) {
     vdw_slots(kernel, off[begin], off[end]);
     const NearList list{out.near_slot.data() + off[begin], out.near_first.data() + off[begin],
                         out.near_second.data() + off[begin]};
@@ -267,10 +265,11 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
     std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
     for (std::size_t e = 0; e < m; ++e) {
       double* a = action + kTermLanes * list.slot[e];
-      for (std::size_t c = 0; c < 3; ++c) a[c] = result[c][e];
+      for (std::size_t axis = 0; axis < 3; ++axis) a[axis] = result[axis][e];
       out.p_diss[list.first[e]] += result[3][e];
     }
-  }
+    return false;
+  });
 }
 
 void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
@@ -296,12 +295,11 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
                            double g, double dt, ForceBuffers& out) {
   pair_forces(ff, s, vl, w, dt, out);
   const std::size_t n = s.size();
-#pragma omp parallel for schedule(static, 1) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks(n); ++c) {
-    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
+  out.gather_ranges.run(n, [&](std::size_t begin, std::size_t end) {
     gather_forces(ff, s, vl, w, dt, begin, end, out);
     accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
-  }
+    return false;
+  });
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

@@ -1,9 +1,9 @@
 #pragma once
 // Force kernel: linear spring-dashpot contacts, Hamaker attraction, walls and
-// gravity in one pass over a full neighbour list (physics.md 2.1-2.4).
+// gravity over a half Verlet list, each pair evaluated once (physics.md 2.1-2.4).
 #include <algorithm>
 
-#include "granvdw/parallel.hpp"
+#include "chunks.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
 #include "vdw.hpp"
@@ -52,17 +52,12 @@ struct ForceBuffers {
   // and dashpot power.
   std::vector<std::uint32_t> near_slot, near_first, near_second;
   std::vector<double> near_fx, near_fy, near_fz, near_power;
+  // How each loop shares the particles among threads, learnt step by step:
+  // the pair pass, the gather (with the move or the accelerations), the move.
+  ThreadRanges pair_ranges, gather_ranges, move_ranges;
   void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;
-
-// The force and move loops run over chunks of kStepChunk particles (the
-// last one shorter), scheduled round robin. Each chunk pays the set-up and
-// tails of several vector loops, hence larger than kChunk (4 % faster on
-// cluster16 than 256); 18 chunks of the thesis system still spread a dense
-// plug over two threads.
-inline constexpr std::size_t kStepChunk = 1024;
-inline std::size_t chunks(std::size_t n) { return (n + kStepChunk - 1) / kStepChunk; }
 
 // Forces F(r^n, u^n) with the dashpot velocity predicted as
 // u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1

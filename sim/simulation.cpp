@@ -160,16 +160,12 @@ void Simulation::advance(bool measure) {
   pair_forces(ff_, s_, verlet_, w, p_.dt, f_);
   const std::size_t n = s_.size();
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
-  bool stale = false;
   // Per chunk of particles: their forces, then their move, while the chunk's
   // data is still in cache.
-#pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks(n); ++c) {
-    const std::size_t begin = c * kStepChunk, end = std::min(n, begin + kStepChunk);
+  finish_step(f_.gather_ranges.run(n, [&](std::size_t begin, std::size_t end) {
     gather_forces(ff_, s_, verlet_, w, p_.dt, begin, end, f_);
-    stale = move_range(mover, begin, end) || stale;
-  }
-  finish_step(stale);
+    return move_range(mover, begin, end);
+  }));
 }
 
 void Simulation::compute(bool measure) {
@@ -218,11 +214,9 @@ void Simulation::move() {
   const std::size_t n = s_.size();
   // Recomputes a^n from the forces as compute() did (the same operations).
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
-  bool stale = false;
-#pragma omp parallel for schedule(static, 1) reduction(|| : stale) if (n >= kMinParallel)
-  for (std::size_t c = 0; c < chunks(n); ++c)
-    stale = move_range(mover, c * kStepChunk, std::min(n, (c + 1) * kStepChunk)) || stale;
-  finish_step(stale);
+  finish_step(f_.move_ranges.run(n, [&](std::size_t begin, std::size_t end) {
+    return move_range(mover, begin, end);
+  }));
 }
 
 void Simulation::finish_step(bool stale) {
