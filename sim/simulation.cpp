@@ -108,16 +108,23 @@ void Simulation::update_list(const Walls& w) {
 }
 
 // Neighbours in space become neighbours in memory: the pair loop's reads of
-// partners and the gather of reactions then stay in cache.
+// partners and the gather of reactions then stay in cache. Cells are taken
+// with x slowest and z fastest: the box is long in x, so a particle's
+// neighbours lie within about one y-z cross-section (~150 particles in the
+// thesis box) in index, and the threads' ranges (chunks.hpp) meet at small
+// y-z faces rather than at x-y planes eight times larger.
 void Simulation::sort_by_cell(const Box& b) {
   CellGrid grid;
   grid.build(s_.x, s_.y, s_.z, b, ff_.r_cut);
   const std::size_t n = s_.size();
   std::vector<std::uint32_t> order;
   order.reserve(n);
-  const std::size_t cells = static_cast<std::size_t>(grid.nx()) * grid.ny() * grid.nz();
-  for (std::size_t c = 0; c < cells; ++c)
-    for (std::uint32_t i : grid.particles(c)) order.push_back(i);
+  const auto nx = static_cast<std::size_t>(grid.nx()), ny = static_cast<std::size_t>(grid.ny());
+  const auto nz = static_cast<std::size_t>(grid.nz());
+  for (std::size_t ix = 0; ix < nx; ++ix)
+    for (std::size_t iy = 0; iy < ny; ++iy)
+      for (std::size_t iz = 0; iz < nz; ++iz)
+        for (std::uint32_t i : grid.particles((iz * ny + iy) * nx + ix)) order.push_back(i);
   std::vector<double> tmp(n);
   for (auto* field : s_.fields()) {
     for (std::size_t k = 0; k < n; ++k) tmp[k] = (*field)[order[k]];
