@@ -37,6 +37,7 @@ class ThreadRanges {
   std::size_t n_ = 0;
   std::vector<std::size_t> cut_;  // thread t runs [cut_[t], cut_[t + 1])
   std::vector<double> seconds_;   // of each thread in the last call
+  std::vector<double> speed_;     // particles per second, averaged
 };
 
 template <class F>
