@@ -127,7 +127,9 @@ void Simulation::sort_by_cell(const Box& b) {
         for (std::uint32_t i : grid.particles((iz * ny + iy) * nx + ix)) order.push_back(i);
   std::vector<double> tmp(n);
   for (auto* field : s_.fields()) {
-    for (std::size_t k = 0; k < n; ++k) tmp[k] = (*field)[order[k]];
+    const double* from = field->data();
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = from[order[k]];
     field->swap(tmp);
   }
   std::vector<std::uint32_t> id(n);

@@ -15,6 +15,7 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   build_half_neighbor_list(rx_, ry_, rz_, box, r_cut_ + skin_, pairs_);
   const std::size_t n = rx_.size();
   owner_.resize(pairs_.index.size());
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i)
     std::fill(owner_.begin() + pairs_.offset[i], owner_.begin() + pairs_.offset[i + 1], static_cast<std::uint32_t>(i));
   build_terms();
