@@ -37,28 +37,18 @@ void run_observables(const ObservablesOptions& o) {
 
 void add_observables_command(CLI::App& app) {
   auto o = std::make_shared<ObservablesOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("observables",
-                         "per-frame series, distributions of phi_loc, q6, Z, xi, g(r) and density profiles "
-                         "over the selected frames (HDF5; CSV and JSON on request)");
-  add_input_options(*cmd, o->input);
-  cmd->add_option("-o,--output", o->output, "HDF5 file to write")->required();
+  CLI::App* cmd = add_trajectory_command(app, "observables",
+                                         "per-frame series, distributions of phi_loc, q6, Z, xi, g(r) and density "
+                                         "profiles over the selected frames (HDF5; CSV and JSON on request)",
+                                         o->input, o->output, "HDF5 file to write");
   cmd->add_option("--csv", o->csv_dir, "also write plain CSV tables into this directory");
   cmd->add_flag("--json", o->json, "print a JSON summary on stdout");
   ObservableSettings& s = o->settings;
-  cmd->add_option("--bins", s.bins, "bins of the phi_loc and q6 distributions over [0, 1)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--rdf-max", s.rdf_max, "g(r) range in diameters (clipped to fit the box)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--rdf-bins", s.rdf_bins, "g(r) bins")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--x-bin", s.x_bin, "x profile bin width in diameters")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--z-bin", s.z_bin, "z profile bin width in diameters")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_positive_option(*cmd, "--bins", s.bins, "bins of the phi_loc and q6 distributions over [0, 1)");
+  add_positive_option(*cmd, "--rdf-max", s.rdf_max, "g(r) range in diameters (clipped to fit the box)");
+  add_positive_option(*cmd, "--rdf-bins", s.rdf_bins, "g(r) bins");
+  add_positive_option(*cmd, "--x-bin", s.x_bin, "x profile bin width in diameters");
+  add_positive_option(*cmd, "--z-bin", s.z_bin, "z profile bin width in diameters");
   cmd->callback([o] { run_observables(*o); });
 }
 

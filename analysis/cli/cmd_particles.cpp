@@ -40,12 +40,10 @@ void run_particles(const ParticlesOptions& o) {
 
 void add_particles_command(CLI::App& app) {
   auto o = std::make_shared<ParticlesOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("particles",
-                         "per-particle values (Z, q4, q6, w4, w6, q4bar, q6bar, xi, solid, cluster, volume, "
-                         "phi_loc) of the selected frames as CSV");
-  add_input_options(*cmd, o->input);
-  cmd->add_option("-o,--output", o->output, "CSV file to write")->required();
+  CLI::App* cmd = add_trajectory_command(app, "particles",
+                                         "per-particle values (Z, q4, q6, w4, w6, q4bar, q6bar, xi, solid, cluster, "
+                                         "volume, phi_loc) of the selected frames as CSV",
+                                         o->input, o->output, "CSV file to write");
   cmd->callback([o] { run_particles(*o); });
 }
 

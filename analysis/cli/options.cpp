@@ -16,9 +16,7 @@ void add_input_options(CLI::App& command, InputOptions& o) {
   command.add_option("--diameter", o.diameter,
                      "particle diameter when the file has no /parameters, in metres or with a unit "
                      "(70e-6, 70um); overrides the file's value");
-  command.add_option("--rc", o.settings.rc, "neighbour cut-off r_c in units of the diameter")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_positive_option(command, "--rc", o.settings.rc, "neighbour cut-off r_c in units of the diameter");
   command.add_option("--dc", o.settings.d_c, "connection threshold d_c on d_6(i, j)")
       ->capture_default_str()
       ->check(CLI::Range(-1.0, 1.0));
@@ -28,6 +26,14 @@ void add_input_options(CLI::App& command, InputOptions& o) {
   command.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::PositiveNumber);
   command.add_flag("-q,--quiet", o.quiet, "no progress line and no closing report (warnings stay)");
+}
+
+CLI::App* add_trajectory_command(CLI::App& app, const std::string& name, const std::string& description,
+                                 InputOptions& input, std::string& output, const std::string& output_help) {
+  CLI::App* cmd = app.add_subcommand(name, description);
+  add_input_options(*cmd, input);
+  cmd->add_option("-o,--output", output, output_help)->required();
+  return cmd;
 }
 
 double parse_length(const std::string& text, const std::string& where) {

@@ -21,6 +21,17 @@ struct InputOptions {
 // --threads, -q/--quiet to `command`, storing into `options`.
 void add_input_options(CLI::App& command, InputOptions& options);
 
+// A subcommand of `app` that reads a trajectory (add_input_options) and
+// writes the required -o/--output file.
+CLI::App* add_trajectory_command(CLI::App& app, const std::string& name, const std::string& description,
+                                 InputOptions& input, std::string& output, const std::string& output_help);
+
+// A numeric option that must be positive, its default shown in --help.
+template <class T>
+CLI::Option* add_positive_option(CLI::App& command, const std::string& name, T& value, const std::string& help) {
+  return command.add_option(name, value, help)->capture_default_str()->check(CLI::PositiveNumber);
+}
+
 // A length as given to --diameter: metres, or a number with an H5MD unit
 // ("70um", "0.07 mm"); throws granvdw::Error for anything else.
 double parse_length(const std::string& text, const std::string& where);

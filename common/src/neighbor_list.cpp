@@ -59,20 +59,26 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
+CellGrid::Stencil CellGrid::stencil(std::size_t c) const {
+  Stencil s;
+  s.ix = static_cast<int>(c % nx_);
+  s.iy = static_cast<int>((c / nx_) % ny_);
+  s.iz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
+  s.nox = periodic_offsets(nx_, s.ox);
+  s.noy = periodic_offsets(ny_, s.oy);
+  return s;
+}
+
 int CellGrid::neighbor_cells(std::size_t c, std::size_t out[27]) const {
-  const int ix = static_cast<int>(c % nx_);
-  const int iy = static_cast<int>((c / nx_) % ny_);
-  const int iz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
-  int ox[3], oy[3];
-  const int nox = periodic_offsets(nx_, ox), noy = periodic_offsets(ny_, oy);
+  const Stencil s = stencil(c);
   int k = 0;
   for (int dz = -1; dz <= 1; ++dz) {
-    const int jz = iz + dz;
+    const int jz = s.iz + dz;
     if (jz < 0 || jz >= nz_) continue;
-    for (int b = 0; b < noy; ++b) {
-      const int jy = (iy + oy[b] + ny_) % ny_;
-      for (int a = 0; a < nox; ++a) {
-        const int jx = (ix + ox[a] + nx_) % nx_;
+    for (int b = 0; b < s.noy; ++b) {
+      const int jy = (s.iy + s.oy[b] + ny_) % ny_;
+      for (int a = 0; a < s.nox; ++a) {
+        const int jx = (s.ix + s.ox[a] + nx_) % nx_;
         out[k++] = (static_cast<std::size_t>(jz) * ny_ + jy) * nx_ + jx;
       }
     }
@@ -81,28 +87,25 @@ int CellGrid::neighbor_cells(std::size_t c, std::size_t out[27]) const {
 }
 
 int CellGrid::neighbor_particles(std::size_t c, std::span<const std::uint32_t> out[27]) const {
-  const int ix = static_cast<int>(c % nx_);
-  const int iy = static_cast<int>((c / nx_) % ny_);
-  const int iz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
-  int ox[3], oy[3];
-  const int nox = periodic_offsets(nx_, ox), noy = periodic_offsets(ny_, oy);
+  const Stencil s = stencil(c);
+  const int ix = s.ix;
   const bool row = nx_ >= 3 && ix >= 1 && ix <= nx_ - 2;  // cells ix - 1 .. ix + 1 are adjacent in memory
   auto span = [&](std::size_t first, std::size_t last) {  // particles of cells [first, last)
     return std::span<const std::uint32_t>(sorted_.data() + start_[first], sorted_.data() + start_[last]);
   };
   int k = 0;
   for (int dz = -1; dz <= 1; ++dz) {
-    const int jz = iz + dz;
+    const int jz = s.iz + dz;
     if (jz < 0 || jz >= nz_) continue;
-    for (int b = 0; b < noy; ++b) {
-      const int jy = (iy + oy[b] + ny_) % ny_;
+    for (int b = 0; b < s.noy; ++b) {
+      const int jy = (s.iy + s.oy[b] + ny_) % ny_;
       const std::size_t base = (static_cast<std::size_t>(jz) * ny_ + jy) * nx_;
       if (row) {
         out[k++] = span(base + ix - 1, base + ix + 2);
         continue;
       }
-      for (int a = 0; a < nox; ++a) {
-        const std::size_t jx = static_cast<std::size_t>((ix + ox[a] + nx_) % nx_);
+      for (int a = 0; a < s.nox; ++a) {
+        const std::size_t jx = static_cast<std::size_t>((ix + s.ox[a] + nx_) % nx_);
         out[k++] = span(base + jx, base + jx + 1);
       }
     }

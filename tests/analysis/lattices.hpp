@@ -41,6 +41,18 @@ inline Frame replicate(std::initializer_list<std::array<double, 3>> basis,
   return f;
 }
 
+// The fcc sites of cells first[0] <= i < first[0] + n.nx (and likewise j, k
+// along y, z), in units of the cell edge, one at the origin: visit(x, y, z)
+// for each, i slowest, for tests that place, cut or jitter their own crystal.
+template <class Visit>
+void for_each_fcc_site(std::array<int, 3> first, Cells n, Visit&& visit) {
+  constexpr double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  for (int i = first[0]; i < first[0] + n.nx; ++i)
+    for (int j = first[1]; j < first[1] + n.ny; ++j)
+      for (int k = first[2]; k < first[2] + n.nz; ++k)
+        for (const auto& b : basis) visit(i + b[0], j + b[1], k + b[2]);
+}
+
 // 4 particles per cubic cell of edge d sqrt 2; 12 neighbours at d.
 inline Frame fcc(Cells n, double d) {
   const double a = d * std::sqrt(2.0);

@@ -47,6 +47,13 @@ class CellGrid {
   int neighbor_particles(std::size_t c, std::span<const std::uint32_t> out[27]) const;
 
  private:
+  // Cell c's coordinates and the x, y offsets that reach each periodic
+  // neighbour once (fewer than three where the grid is narrower).
+  struct Stencil {
+    int ix, iy, iz, nox, noy;
+    int ox[3], oy[3];
+  };
+  Stencil stencil(std::size_t c) const;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   double zmin_ = 0, hx_ = 0, hy_ = 0, hz_ = 0;
   std::vector<std::uint32_t> cell_of_, start_, sorted_;

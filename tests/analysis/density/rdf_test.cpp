@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "analysis/lattices.hpp"
 #include "granvdw/error.hpp"
 
 namespace granvdw {
@@ -133,15 +134,11 @@ TEST(RadialDistribution, SameResultWithOneAndTwoThreads) {
 Frame fcc_slab(int nxy, int nz) {
   const double a = std::sqrt(2.0) * d, zlo = 0.2 * d;
   Frame f = empty_frame(nxy * a, nxy * a, zlo, (nz - 0.5) * a + d);
-  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < nxy; ++j)
-      for (int i = 0; i < nxy; ++i)
-        for (const auto& s : basis) {
-          f.x.push_back((i + s[0] + 0.25) * a);
-          f.y.push_back((j + s[1] + 0.25) * a);
-          f.z.push_back(zlo + 0.5 * d + (k + s[2]) * a);
-        }
+  lattice::for_each_fcc_site({0, 0, 0}, {nxy, nxy, nz}, [&](double i, double j, double k) {
+    f.x.push_back((i + 0.25) * a);
+    f.y.push_back((j + 0.25) * a);
+    f.z.push_back(zlo + 0.5 * d + k * a);
+  });
   return f;
 }
 

@@ -26,6 +26,17 @@ std::size_t count(double phi, double lx, double ly, double lz) {
   return static_cast<std::size_t>(packing::volume_fraction_count(phi, lx * ly * lz * kD * kD * kD, kD));
 }
 
+// A box of lx x ly x lz diameters (walls at z = 0 and lz) with a jammed
+// random packing at phi over x0 <= x < x1 (all of x where both are 0) and
+// below the height h, all in diameters.
+Frame jammed_box(double lx, double ly, double lz, double x0, double x1, double h, double phi, std::uint64_t seed) {
+  Frame f;
+  f.diameter = kD;
+  f.box = {lx * kD, ly * kD, 0, lz * kD};
+  packing::add_jammed(f, {x0 * kD, x1 * kD, 0, h * kD}, count(phi, x1 > x0 ? x1 - x0 : lx, ly, h), seed);
+  return f;
+}
+
 struct Result {
   Evidence evidence;
   Phase phase;
@@ -71,11 +82,7 @@ Frame crystal_plus_gas(bool fcc, std::uint64_t seed) {
 
 // The RCP counterpart: a jammed random plug (phi 0.65) of 14 d in a 40 d box.
 Frame rcp_plus_gas(std::uint64_t seed) {
-  Frame f;
-  f.diameter = kD;
-  f.box = {40 * kD, 10 * kD, 0, 7 * kD};
-  const packing::Region plug{0, 14 * kD, f.box.zlo, f.box.zhi};
-  packing::add_jammed(f, plug, count(0.65, 14, 10, 7), seed);
+  Frame f = jammed_box(40, 10, 7, 0, 14, 7, 0.65, seed);
   std::mt19937_64 rng(seed);
   const packing::Region gas{15 * kD, 39 * kD, f.box.zlo, f.box.zhi};
   packing::add_gas(f, gas, count(0.03, 24, 10, 7), rng);
@@ -112,11 +119,7 @@ TEST(PhaseSynthetic, RandomClosePackedPlugPlusGasIsRcpG) {
 }
 
 TEST(PhaseSynthetic, SpanningAggregateIsCluster) {
-  Frame f;
-  f.diameter = kD;
-  f.box = {20 * kD, 10 * kD, 0, 9 * kD};
-  packing::add_jammed(f, {0, 0, 0, 5 * kD}, count(0.65, 20, 10, 5), 3);
-  const Result r = classify({f});
+  const Result r = classify({jammed_box(20, 10, 9, 0, 0, 5, 0.65, 3)});
   EXPECT_EQ(r.phase, Phase::cluster);
   EXPECT_GT(r.margin, 0.5);
   EXPECT_GT(r.evidence.largest_aggregate, 0.99);
@@ -127,11 +130,7 @@ TEST(PhaseSynthetic, SpanningAggregateIsCluster) {
 // the 40 d x 10 d x 18.5 d box and no gas at all, so that the Voronoi cells
 // of its surface reach beyond the 10 d box width.
 TEST(PhaseSynthetic, LoneAggregateInTheReducedBoxIsCluster) {
-  Frame f;
-  f.diameter = kD;
-  f.box = {40 * kD, 10 * kD, 0, 18.5 * kD};
-  packing::add_jammed(f, {12 * kD, 24 * kD, 0, 6 * kD}, count(0.65, 12, 10, 6), 5);
-  const Result r = classify({f});
+  const Result r = classify({jammed_box(40, 10, 18.5, 12, 24, 6, 0.65, 5)});
   EXPECT_EQ(r.phase, Phase::cluster);
   EXPECT_GT(r.margin, 0.5);
   EXPECT_EQ(r.evidence.gas_fraction, 0);
@@ -153,11 +152,7 @@ TEST(PhaseSynthetic, UniformGasIsHomogeneousGas) {
 }
 
 TEST(PhaseSynthetic, DenseUniformPackingIsHomogeneousLiquid) {
-  Frame f;
-  f.diameter = kD;
-  f.box = {30 * kD, 6 * kD, 0, 7 * kD};
-  packing::add_jammed(f, {0, 0, 0, 7 * kD}, count(0.45, 30, 6, 7), 5);
-  const Result r = classify({f});
+  const Result r = classify({jammed_box(30, 6, 7, 0, 0, 7, 0.45, 5)});
   EXPECT_EQ(r.phase, Phase::homogeneous_liquid);
   EXPECT_GT(r.margin, 0.1);
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/lattices.hpp"
 #include "brute_force_cell.hpp"
 #include "granvdw/error.hpp"
 
@@ -140,15 +141,11 @@ Frame fcc(int nx, int ny, int nz, double z0) {
   Frame f;
   f.diameter = kD;
   f.box = {nx * a, ny * a, 0, 0};
-  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j)
-      for (int k = 0; k < nz; ++k)
-        for (const auto& s : basis) {
-          f.x.push_back((i + s[0] + 0.25) * a);
-          f.y.push_back((j + s[1] + 0.25) * a);
-          f.z.push_back(z0 + (k + s[2] + 0.25) * a);
-        }
+  lattice::for_each_fcc_site({0, 0, 0}, {nx, ny, nz}, [&](double i, double j, double k) {
+    f.x.push_back((i + 0.25) * a);
+    f.y.push_back((j + 0.25) * a);
+    f.z.push_back(z0 + (k + 0.25) * a);
+  });
   return f;
 }
 
@@ -257,17 +254,13 @@ Frame aggregate_without_gas() {
   std::uniform_real_distribution<double> u(-0.01 * kD, 0.01 * kD);
   const double a = 1.02 * std::numbers::sqrt2 * kD, radius = 4 * kD;
   const test::Vec3 centre{31 * kD, 6 * kD, 5 * kD};  // wrapping across x = lx
-  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-  for (int i = -4; i <= 4; ++i)
-    for (int j = -4; j <= 4; ++j)
-      for (int k = -4; k <= 4; ++k)
-        for (const auto& b : basis) {
-          const test::Vec3 r{(i + b[0]) * a, (j + b[1]) * a, (k + b[2]) * a};
-          if (test::dot(r, r) > radius * radius) continue;
-          f.x.push_back(Box::wrap(centre[0] + r[0] + u(rng), f.box.lx));
-          f.y.push_back(Box::wrap(centre[1] + r[1] + u(rng), f.box.ly));
-          f.z.push_back(centre[2] + r[2] + u(rng));
-        }
+  lattice::for_each_fcc_site({-4, -4, -4}, {9, 9, 9}, [&](double i, double j, double k) {
+    const test::Vec3 r{i * a, j * a, k * a};
+    if (test::dot(r, r) > radius * radius) return;
+    f.x.push_back(Box::wrap(centre[0] + r[0] + u(rng), f.box.lx));
+    f.y.push_back(Box::wrap(centre[1] + r[1] + u(rng), f.box.ly));
+    f.z.push_back(centre[2] + r[2] + u(rng));
+  });
   return f;
 }
 
@@ -342,17 +335,13 @@ Frame plug_in_gas() {
   std::mt19937_64 rng(23);
   std::uniform_real_distribution<double> u(0, 1);
   const double a = 1.01 * std::numbers::sqrt2 * kD, x0 = 14 * kD;
-  const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-  for (int i = 0; i < 7; ++i)
-    for (int j = 0; j < 7; ++j)
-      for (int k = 0; k < 6; ++k)
-        for (const auto& b : basis) {
-          const double z = f.box.zlo + 0.55 * kD + (k + b[2]) * a;
-          if (z > f.box.zhi - 0.55 * kD) continue;
-          f.x.push_back(x0 + (i + b[0]) * a + 0.02 * kD * (u(rng) - 0.5));
-          f.y.push_back((j + b[1]) * a + 0.02 * kD * (u(rng) - 0.5));
-          f.z.push_back(z + 0.02 * kD * (u(rng) - 0.5));
-        }
+  lattice::for_each_fcc_site({0, 0, 0}, {7, 7, 6}, [&](double i, double j, double k) {
+    const double z = f.box.zlo + 0.55 * kD + k * a;
+    if (z > f.box.zhi - 0.55 * kD) return;
+    f.x.push_back(x0 + i * a + 0.02 * kD * (u(rng) - 0.5));
+    f.y.push_back(j * a + 0.02 * kD * (u(rng) - 0.5));
+    f.z.push_back(z + 0.02 * kD * (u(rng) - 0.5));
+  });
   const std::size_t plug = f.size();
   while (f.size() < plug + 250) {
     const double x = Box::wrap(x0 + 7 * a + kD + u(rng) * (f.box.lx - 7 * a - 2 * kD), f.box.lx);
