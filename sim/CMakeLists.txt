@@ -1,4 +1,5 @@
 add_library(granvdw_sim STATIC
+  cell_order.cpp
   checkpoint.cpp
   chunks.cpp
   forces.cpp

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cell_order.hpp"
 #include "granvdw/error.hpp"
-#include "granvdw/neighbor_list.hpp"
 #include "granvdw/parallel.hpp"
 
 namespace granvdw {
@@ -107,24 +107,15 @@ void Simulation::update_list(const Walls& w) {
   verlet_.build(s_, b);
 }
 
-// Neighbours in space become neighbours in memory: the pair loop's reads of
-// partners and the gather of reactions then stay in cache. Cells are taken
-// with x slowest and z fastest: the box is long in x, so a particle's
-// neighbours lie within about one y-z cross-section (~150 particles in the
-// thesis box) in index, and the threads' ranges (chunks.hpp) meet at small
-// y-z faces rather than at x-y planes eight times larger.
+// Neighbours in space become neighbours in memory (cell_order.hpp): the
+// pair loop's reads of partners and the gather of reactions then stay in
+// cache, and the list is built from runs of consecutive indices.
 void Simulation::sort_by_cell(const Box& b) {
-  CellGrid grid;
-  grid.build(s_.x, s_.y, s_.z, b, ff_.r_cut);
+  CellOrder cells;
+  cells.compute(s_.x, s_.y, s_.z, b, verlet_.reach());
+  if (cells.sorted()) return;
+  const std::vector<std::uint32_t> order = cells.order();
   const std::size_t n = s_.size();
-  std::vector<std::uint32_t> order;
-  order.reserve(n);
-  const auto nx = static_cast<std::size_t>(grid.nx()), ny = static_cast<std::size_t>(grid.ny());
-  const auto nz = static_cast<std::size_t>(grid.nz());
-  for (std::size_t ix = 0; ix < nx; ++ix)
-    for (std::size_t iy = 0; iy < ny; ++iy)
-      for (std::size_t iz = 0; iz < nz; ++iz)
-        for (std::uint32_t i : grid.particles((iz * ny + iy) * nx + ix)) order.push_back(i);
   std::vector<double> tmp(n);
   for (auto* field : s_.fields()) {
     const double* from = field->data();
@@ -133,6 +124,7 @@ void Simulation::sort_by_cell(const Box& b) {
     field->swap(tmp);
   }
   std::vector<std::uint32_t> id(n);
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t k = 0; k < n; ++k) id[k] = s_.id[order[k]];
   s_.id.swap(id);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cell_order.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
 
@@ -12,7 +13,12 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   rx_ = std::move(x);
   ry_ = std::move(y);
   rz_ = std::move(z);
-  build_half_neighbor_list(rx_, ry_, rz_, box, r_cut_ + skin_, pairs_);
+  CellOrder cells;
+  cells.compute(rx_, ry_, rz_, box, reach());
+  if (cells.sorted())
+    cells.build_half_list(rx_, ry_, rz_, pairs_);
+  else  // the same list, found through a cell grid
+    build_half_neighbor_list(rx_, ry_, rz_, box, reach(), pairs_);
   const std::size_t n = rx_.size();
   owner_.resize(pairs_.index.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallel)

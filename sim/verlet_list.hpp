@@ -37,6 +37,7 @@ class VerletList {
     return dx * dx + dy * dy + dz * dz;
   }
   double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
+  double reach() const { return r_cut_ + skin_; }  // the list's cut-off
 
   const NeighborList& pairs() const { return pairs_; }        // row i: partners j > i
   // First partner (row) of each pair slot: lets the force kernel run over

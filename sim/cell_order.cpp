@@ -1,0 +1,139 @@
+#include "cell_order.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "granvdw/error.hpp"
+#include "granvdw/parallel.hpp"
+
+namespace granvdw {
+namespace {
+
+// Offsets that reach each cell of a periodic row of n cells once.
+int periodic_offsets(int n, int out[3]) {
+  const int count = std::min(n, 3);
+  for (int k = 0; k < count; ++k) out[k] = count == 3 ? k - 1 : k;
+  return count;
+}
+
+struct Run {
+  std::uint32_t begin, end;
+};
+
+}  // namespace
+
+// Cells as CellGrid draws them (common/), numbered with x slowest.
+void CellOrder::compute(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                        const Box& box, double cutoff) {
+  const std::size_t n = x.size();
+  if (!(cutoff > 0) || cutoff >= 0.5 * std::min(box.lx, box.ly))
+    fail("neighbour search", "cut-off must be positive and below half the periodic box edges");
+  cutoff_ = cutoff;
+  lx_ = box.lx;
+  ly_ = box.ly;
+  nx_ = std::max(1, static_cast<int>(box.lx / cutoff));
+  ny_ = std::max(1, static_cast<int>(box.ly / cutoff));
+  double zmin = box.zlo, zmax = box.zhi;
+  for (std::size_t i = 0; i < n; ++i) {
+    zmin = std::min(zmin, z[i]);
+    zmax = std::max(zmax, z[i]);
+  }
+  nz_ = std::max(1, static_cast<int>((zmax - zmin) / cutoff));
+  const double hx = box.lx / nx_, hy = box.ly / ny_, hz = std::max((zmax - zmin) / nz_, cutoff);
+  cell_.resize(n);
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ix = std::clamp(static_cast<int>(Box::wrap(x[i], box.lx) / hx), 0, nx_ - 1);
+    const int iy = std::clamp(static_cast<int>(Box::wrap(y[i], box.ly) / hy), 0, ny_ - 1);
+    const int iz = std::clamp(static_cast<int>((z[i] - zmin) / hz), 0, nz_ - 1);
+    cell_[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(ix) * ny_ + iy) * nz_ + iz);
+  }
+  start_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_ + 1, 0);
+  sorted_ = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    ++start_[cell_[i] + 1];
+    sorted_ = sorted_ && (i == 0 || cell_[i - 1] <= cell_[i]);
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+}
+
+std::vector<std::uint32_t> CellOrder::order() const {
+  std::vector<std::uint32_t> order(cell_.size());
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < cell_.size(); ++i) order[fill[cell_[i]]++] = static_cast<std::uint32_t>(i);
+  return order;
+}
+
+void CellOrder::build_half_list(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+                                NeighborList& out) const {
+  if (!sorted_) fail("neighbour search", "the particles are not in cell order");
+  const std::size_t n = cell_.size();
+  const double rc2 = cutoff_ * cutoff_, lx = lx_, ly = ly_, hx = 0.5 * lx, hy = 0.5 * ly;
+  int ox[3], oy[3];
+  const int nox = periodic_offsets(nx_, ox), noy = periodic_offsets(ny_, oy);
+  std::vector<std::uint32_t> count(n, 0);
+  out.offset.assign(n + 1, 0);
+  // Each thread collects the rows of a contiguous block of particles, then
+  // copies them into place: rows do not depend on the split.
+#pragma omp parallel if (n >= kMinParallel)
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
+    std::vector<std::uint32_t> rows;
+    rows.reserve(8 * (last - first));
+    std::vector<std::uint32_t> scratch;  // room for a row's candidates; its neighbours end up in front
+    Run runs[9];
+    int nruns = 0;
+    std::uint32_t cell = UINT32_MAX;  // none yet
+    for (std::size_t i = first; i < last; ++i) {
+      if (cell_[i] != cell) {  // the runs of a new cell, in ascending order
+        cell = cell_[i];
+        const int ix = static_cast<int>(cell / (static_cast<std::uint32_t>(ny_) * nz_));
+        const int iy = static_cast<int>(cell / nz_ % ny_), iz = static_cast<int>(cell % nz_);
+        const int zlo = std::max(iz - 1, 0), zhi = std::min(iz + 1, nz_ - 1);
+        nruns = 0;
+        std::size_t candidates = 0;
+        for (int a = 0; a < nox; ++a)
+          for (int b = 0; b < noy; ++b) {
+            const std::size_t column = (static_cast<std::size_t>((ix + ox[a] + nx_) % nx_) * ny_ +
+                                        static_cast<std::size_t>((iy + oy[b] + ny_) % ny_)) * nz_;
+            const Run r{start_[column + zlo], start_[column + zhi + 1]};
+            if (r.begin == r.end) continue;
+            int k = nruns++;
+            for (; k > 0 && runs[k - 1].begin > r.begin; --k) runs[k] = runs[k - 1];
+            runs[k] = r;
+            candidates += r.end - r.begin;
+          }
+        if (scratch.size() < candidates) scratch.resize(candidates);
+      }
+      std::uint32_t* row = scratch.data();
+      std::size_t m = 0;
+      const double xi = x[i], yi = y[i], zi = z[i];
+      for (int k = 0; k < nruns; ++k)
+        // Branch-free, and the same arithmetic as build_half_neighbor_list.
+        for (std::uint32_t j = std::max(runs[k].begin, static_cast<std::uint32_t>(i + 1)); j < runs[k].end; ++j) {
+          double dx = x[j] - xi, dy = y[j] - yi;
+          const double dz = z[j] - zi;
+          const double below_x = dx < -hx ? -lx : 0.0, below_y = dy < -hy ? -ly : 0.0;
+          dx -= dx > hx ? lx : below_x;
+          dy -= dy > hy ? ly : below_y;
+          row[m] = j;
+          m += dx * dx + dy * dy + dz * dz < rc2;
+        }
+      rows.insert(rows.end(), row, row + m);
+      count[i] = static_cast<std::uint32_t>(m);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
+      out.index.resize(out.offset[n]);
+    }
+    std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[first]);
+  }
+}
+
+}  // namespace granvdw
