@@ -1,5 +1,7 @@
 #include "verlet_list.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 
 #include "cell_order.hpp"
@@ -28,41 +30,70 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   ++builds_;
 }
 
+// In parallel over blocks of rows [a, b): a row's reactions are the slots
+// of lower rows that name it, and with particles in cell order those rows
+// lie just below a, from the first row whose partners reach a on. Each
+// block scans them in ascending slot order, so every row gets the same
+// terms in the same order for any number of threads.
 void VerletList::build_terms() {
   const std::size_t n = rx_.size();
   if (pairs_.index.size() + n > kTermBits) fail("Verlet list", "too many pairs to number their force terms");
   const auto pairs = static_cast<std::uint32_t>(pairs_.index.size());
-  // Counting sort of the pair slots by second partner; slots stay in
-  // ascending order within a row.
-  std::vector<std::uint32_t> start(n + 1, 0);
-  for (std::uint32_t j : pairs_.index) ++start[j + 1];
-  for (std::size_t j = 0; j < n; ++j) start[j + 1] += start[j];
-  std::vector<std::uint32_t> incoming(pairs);
-  for (std::uint32_t q = 0; q < pairs; ++q) incoming[start[pairs_.index[q]]++] = q;
-  // start[j] is now the end of j's incoming slots.
-  terms_.offset.resize(n + 1);
-  terms_.index.clear();
-  terms_.index.reserve(2 * pairs + n);
-  term_row_.clear();
-  term_row_.reserve(2 * pairs + n);
-  wall_rows_.clear();
-  terms_.offset[0] = 0;
-  std::uint32_t in_begin = 0;
+  const std::vector<std::uint32_t>& off = pairs_.offset;
+  const std::vector<std::uint32_t>& partner = pairs_.index;
+  // reach[i]: the highest partner in rows 0..i (non-decreasing).
+  std::vector<std::uint32_t> reach(n);
+  std::uint32_t top = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) terms_.index.push_back(q);
-    // Within a build a particle moves less than skin/2 (else it triggers the
-    // next). A row has at least one term, so that its sum is written.
-    const bool walls = rz_[i] - 0.5 * skin_ < walls_.low || rz_[i] + 0.5 * skin_ > walls_.high;
-    if (walls || (terms_.index.size() == terms_.offset[i] && in_begin == start[i])) {
-      terms_.index.push_back(pairs + static_cast<std::uint32_t>(i));
-      wall_rows_.push_back(static_cast<std::uint32_t>(i));
-    }
-    for (std::uint32_t m = in_begin; m < start[i]; ++m) terms_.index.push_back(incoming[m] | kNegate);
-    in_begin = start[i];
-    terms_.index[terms_.offset[i]] |= kRowStart;
-    term_row_.resize(terms_.index.size(), static_cast<std::uint32_t>(i));
-    terms_.offset[i + 1] = static_cast<std::uint32_t>(terms_.index.size());
+    if (off[i + 1] > off[i]) top = std::max(top, partner[off[i + 1] - 1]);
+    reach[i] = top;
   }
+  std::vector<std::uint32_t> incoming(n, 0), place(n);
+  std::vector<std::uint8_t> wall(n);
+  terms_.offset.assign(n + 1, 0);
+  terms_.index.resize(2 * static_cast<std::size_t>(pairs) + n);  // an upper bound, trimmed below
+  term_row_.resize(terms_.index.size());
+  std::vector<std::vector<std::uint32_t>> walls_of(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel if (n >= kMinParallel)
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t a = n * t / threads, b = n * (t + 1) / threads;
+    const std::size_t lowest = static_cast<std::size_t>(
+        std::lower_bound(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(b), a) - reach.begin());
+    const auto for_each_reaction = [&](auto&& f) {  // slot q naming row j in [a, b), ascending q
+      for (std::uint32_t q = off[std::min(lowest, b)]; q < off[b]; ++q)
+        if (partner[q] >= a && partner[q] < b) f(q, partner[q]);
+    };
+    for_each_reaction([&](std::uint32_t, std::uint32_t j) { ++incoming[j]; });
+    for (std::size_t i = a; i < b; ++i) {
+      // Within a build a particle moves less than skin/2 (else it triggers
+      // the next). A row has at least one term, so that its sum is written.
+      const bool near_wall = rz_[i] - 0.5 * skin_ < walls_.low || rz_[i] + 0.5 * skin_ > walls_.high;
+      wall[i] = near_wall || (off[i + 1] == off[i] && incoming[i] == 0);
+      if (wall[i]) walls_of[t].push_back(static_cast<std::uint32_t>(i));
+      terms_.offset[i + 1] = off[i + 1] - off[i] + wall[i] + incoming[i];
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) terms_.offset[i + 1] += terms_.offset[i];
+      wall_rows_.clear();
+      for (const auto& w : walls_of) wall_rows_.insert(wall_rows_.end(), w.begin(), w.end());
+    }
+    for (std::size_t i = a; i < b; ++i) {
+      std::uint32_t e = terms_.offset[i];
+      for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) terms_.index[e++] = q;
+      if (wall[i]) terms_.index[e++] = pairs + static_cast<std::uint32_t>(i);
+      place[i] = e;
+      std::fill(term_row_.begin() + terms_.offset[i], term_row_.begin() + terms_.offset[i + 1],
+                static_cast<std::uint32_t>(i));
+    }
+    for_each_reaction([&](std::uint32_t q, std::uint32_t j) { terms_.index[place[j]++] = q | kNegate; });
+    for (std::size_t i = a; i < b; ++i) terms_.index[terms_.offset[i]] |= kRowStart;
+  }
+  terms_.index.resize(terms_.offset[n]);
+  term_row_.resize(terms_.offset[n]);
 }
 
 bool VerletList::needs_rebuild(const State& s, const Box& box) const {
