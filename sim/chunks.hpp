@@ -1,19 +1,24 @@
 #pragma once
-// How the per-step loops share particles among threads. Each thread takes one
-// contiguous range of particles, and within it chunks of at most kStepChunk.
-// Particles are in cell order, so a range is a region of space and a thread
-// seldom reads a cache line the other one wrote in the previous loop: such
-// reads cost ~200 ns each when the two cores sit on different dies (a
-// core-to-core round trip of 410-480 ns measured on this project's VMs), where
-// chunks dealt out round robin ran the thesis gas 1.9x slower on 2 threads.
-// The ranges follow the measured times of the previous calls, since the two
-// cores need not be equally fast and a plug makes some particles dearer.
-// Where the ranges are cut never changes a result: every loop run this way
-// writes per-particle (or per-row) outputs only.
+// How the per-step loops share particles among threads. Each thread owns one
+// contiguous range of particles and works through it from the front in
+// chunks of at most kStepChunk. Particles are in cell order, so a range is a
+// region of space and a thread seldom reads a cache line the other one wrote
+// in the previous loop: such reads cost ~200 ns each when the two cores sit
+// on different dies (a core-to-core round trip of 410-480 ns measured on this
+// project's VMs), where chunks dealt out round robin ran the thesis gas 1.9x
+// slower on 2 threads. The ranges follow the measured speeds of the previous
+// calls, since the two cores need not be equally fast and a plug makes some
+// particles dearer; what a call's jitter still leaves over (an interrupt, a
+// core the hypervisor lends elsewhere for a while) a thread that has run out
+// takes from the back of the range before its own, whose particles border
+// its own in space. Who runs which chunk never changes a result: every loop
+// run this way writes per-particle (or per-row) outputs only.
 #include <omp.h>
 
-#include <algorithm>
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "granvdw/parallel.hpp"
@@ -21,8 +26,9 @@
 namespace granvdw {
 
 // Each chunk pays the set-up and tails of several vector loops, hence large
-// (4 % faster on cluster16 than 256 particles).
-inline constexpr std::size_t kStepChunk = 1024;
+// (4 % faster on cluster16 than 256 particles). A range's last chunks halve
+// down to kTailChunk, so that threads finish together.
+inline constexpr std::size_t kStepChunk = 1024, kTailChunk = 64;
 
 class ThreadRanges {
  public:
@@ -32,12 +38,23 @@ class ThreadRanges {
   bool run(std::size_t n, F&& f);
 
  private:
+  struct Chunk {
+    std::size_t begin, end;
+  };
+  // What is left of a range: front in the high half, end in the low half, so
+  // that owner and thief claim by one compare-and-swap. A cache line each.
+  struct alignas(64) Left {
+    std::atomic<std::uint64_t> word;
+  };
   void prepare(std::size_t n, int threads);
+  bool claim(std::size_t thread, Chunk& c);
   void rebalance();
-  std::size_t n_ = 0;
-  std::vector<std::size_t> cut_;  // thread t runs [cut_[t], cut_[t + 1])
-  std::vector<double> seconds_;   // of each thread in the last call
-  std::vector<double> speed_;     // particles per second, averaged
+  std::size_t n_ = 0, threads_ = 0;
+  std::vector<std::size_t> cut_;  // thread t owns [cut_[t], cut_[t + 1])
+  std::unique_ptr<Left[]> left_;
+  std::vector<double> seconds_;    // of each thread in the last call
+  std::vector<std::size_t> done_;  // particles each thread ran in the last call
+  std::vector<double> speed_;      // particles per second, averaged
 };
 
 template <class F>
@@ -49,9 +66,10 @@ bool ThreadRanges::run(std::size_t n, F&& f) {
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const double start = omp_get_wtime();
-    for (std::size_t begin = cut_[t]; begin < cut_[t + 1]; begin += kStepChunk)
-      any = f(begin, std::min(cut_[t + 1], begin + kStepChunk)) || any;
+    std::size_t done = 0;
+    for (Chunk c; claim(t, c); done += c.end - c.begin) any = f(c.begin, c.end) || any;
     seconds_[t] = omp_get_wtime() - start;
+    done_[t] = done;
   }
   rebalance();
   return any;

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <thread>
 #include <vector>
 
 namespace granvdw {
@@ -40,6 +43,36 @@ TEST(ThreadRanges, EveryParticleOnceInChunksWhateverTheCuts) {
       for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(visits[i], 1) << "n " << n << " call " << call << " particle " << i;
     }
   }
+  omp_set_num_threads(threads);
+}
+
+// A thread held up in its first chunk (a core lent elsewhere for a while):
+// the other one runs everything else, its own range and the rest of the
+// held one's.
+TEST(ThreadRanges, AThreadThatRunsOutTakesOverTheRestOfAHeldOne) {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+  const std::size_t n = 18090;
+  ThreadRanges ranges;
+  std::atomic<std::size_t> by_others{0};
+  std::size_t held = 0;
+  bool released = false;
+  std::vector<int> visits(n, 0);
+  ranges.run(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) ++visits[i];
+    if (omp_get_thread_num() != 0) {
+      by_others += end - begin;
+    } else if (held == 0) {
+      held = end - begin;
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (by_others < n - held && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
+      released = by_others == n - held;
+    }
+    return false;
+  });
+  // (Thread 0 may also find nothing left when it starts.)
+  EXPECT_TRUE(held > 0 ? released : by_others == n) << "the other thread ran " << by_others << " of " << n - held;
+  for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(visits[i], 1) << "particle " << i;
   omp_set_num_threads(threads);
 }
 
