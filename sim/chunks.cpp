@@ -9,9 +9,10 @@ std::uint64_t pack(std::size_t front, std::size_t end) {
   return static_cast<std::uint64_t>(front) << 32 | static_cast<std::uint64_t>(end);
 }
 
-// A claim's size out of `left` particles: whole chunks, then halves.
-std::size_t portion(std::size_t left) {
-  return std::min(left, std::clamp(left / 2, kTailChunk, kStepChunk));
+// A claim's size out of `left` particles: whole chunks, then halves where
+// another thread may want a share.
+std::size_t portion(std::size_t left, std::size_t threads) {
+  return std::min(left, threads > 1 ? std::clamp(left / 2, kTailChunk, kStepChunk) : kStepChunk);
 }
 
 }  // namespace
@@ -43,7 +44,7 @@ bool ThreadRanges::claim(std::size_t thread, Chunk& c) {
     for (;;) {
       const std::size_t front = now >> 32, end = now & 0xffffffffu;
       if (front >= end) break;
-      const std::size_t take = portion(end - front);
+      const std::size_t take = portion(end - front, threads_);
       c = own ? Chunk{front, front + take} : Chunk{end - take, end};
       const std::uint64_t next = own ? pack(front + take, end) : pack(front, end - take);
       if (word.compare_exchange_weak(now, next, std::memory_order_relaxed)) return true;
