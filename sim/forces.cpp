@@ -69,20 +69,20 @@ GRANVDW_CLONES void vdw_slots(const SlotKernel& k, std::size_t q0, std::size_t q
   }
 }
 
-// The slots of [q0, q1) whose gap is below near, and their partners: an
-// index list the vector loop of contact_slots can gather through (GCC does
-// not vectorise a gather through a gathered index). Returns their number.
-// Branch-free: one in twelve slots or so is near, at random.
+// The slots among `candidates` whose gap is below near, and their partners:
+// an index list the vector loop of contact_slots can gather through (GCC
+// does not vectorise a gather through a gathered index). Returns their
+// number. Branch-free: which candidates are near is as good as random.
 struct NearList {
   std::uint32_t *slot, *first, *second;
 };
 std::size_t near_slots(const double* __restrict action, const std::uint32_t* __restrict owner,
-                       const std::uint32_t* __restrict partner, double near, std::size_t q0, std::size_t q1,
-                       const NearList& list) {
+                       const std::uint32_t* __restrict partner, double near,
+                       std::span<const std::uint32_t> candidates, const NearList& list) {
   std::uint32_t* __restrict slot = list.slot;
   std::size_t m = 0;
-  for (std::size_t q = q0; q < q1; ++q) {
-    slot[m] = static_cast<std::uint32_t>(q);
+  for (const std::uint32_t q : candidates) {
+    slot[m] = q;
     m += action[kTermLanes * q + 3] < near;
   }
   for (std::size_t e = 0; e < m; ++e) {
@@ -251,6 +251,7 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
                                ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
   const std::uint32_t* off = pairs.offset.data();
   const std::uint32_t* owner = vl.owner().data();
+  const NeighborList& touching = vl.touching();
   // Chunks of particles and their rows' slots: a first partner's
   // slots, and so its dashpot power, stay with one thread. A chunk's list
   // of near slots goes where its slots are in the scratch buffers.
@@ -260,7 +261,10 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
                         out.near_second.data() + off[begin]};
     double* const result[4] = {out.near_fx.data() + off[begin], out.near_fy.data() + off[begin],
                                out.near_fz.data() + off[begin], out.near_power.data() + off[begin]};
-    const std::size_t m = near_slots(action, owner, pairs.index.data(), ff.near, off[begin], off[end], list);
+    const std::size_t m = near_slots(action, owner, pairs.index.data(), ff.near,
+                                     {touching.index.data() + touching.offset[begin],
+                                      touching.index.data() + touching.offset[end]},
+                                     list);
     contact_slots(contacts, list, m, result);
     std::fill(out.p_diss.begin() + begin, out.p_diss.begin() + end, 0.0);
     for (std::size_t e = 0; e < m; ++e) {

@@ -80,7 +80,7 @@ WallReach wall_reach(const Params& p, const ForceField& ff) {
 
 Simulation::Simulation(const Config& config, State initial)
     : p_(derive(config)), ff_(p_), drive_{p_.amplitude, p_.omega, p_.L}, s_(std::move(initial)),
-      verlet_(ff_.r_cut, config.neighbor.skin * p_.d, wall_reach(p_, ff_)) {
+      verlet_(ff_.r_cut, config.neighbor.skin * p_.d, ff_.d + ff_.near, wall_reach(p_, ff_)) {
 }
 
 Box Simulation::box() const {

@@ -27,7 +27,38 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
   for (std::size_t i = 0; i < n; ++i)
     std::fill(owner_.begin() + pairs_.offset[i], owner_.begin() + pairs_.offset[i + 1], static_cast<std::uint32_t>(i));
   build_terms();
+  build_touching(box);
   ++builds_;
+}
+
+void VerletList::build_touching(const Box& box) {
+  const std::size_t n = rx_.size();
+  // Each partner moves less than skin/2 before the next build; 1 % more
+  // covers rounding.
+  const double limit = touch_ + 1.01 * skin_, limit2 = limit * limit;
+  std::vector<std::uint8_t> close(pairs_.index.size());
+  touching_.offset.assign(n + 1, 0);
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t count = 0;
+    for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) {
+      const std::uint32_t j = pairs_.index[q];
+      double dx = rx_[j] - rx_[i], dy = ry_[j] - ry_[i];
+      const double dz = rz_[j] - rz_[i];
+      box.minimum_image(dx, dy);
+      close[q] = dx * dx + dy * dy + dz * dz < limit2;
+      count += close[q];
+    }
+    touching_.offset[i + 1] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) touching_.offset[i + 1] += touching_.offset[i];
+  touching_.index.resize(touching_.offset[n]);
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint32_t e = touching_.offset[i];
+    for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q)
+      if (close[q]) touching_.index[e++] = q;
+  }
 }
 
 // In parallel over blocks of rows [a, b): a row's reactions are the slots

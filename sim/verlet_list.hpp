@@ -22,7 +22,10 @@ struct WallReach {
 
 class VerletList {
  public:
-  VerletList(double r_cut, double skin, WallReach walls = {}) : r_cut_(r_cut), skin_(skin), walls_(walls) {}
+  // Pairs closer than `touch` may be in contact (they get spring and
+  // dashpot); r_cut is the force's range.
+  VerletList(double r_cut, double skin, double touch, WallReach walls = {})
+      : r_cut_(r_cut), skin_(skin), touch_(touch), walls_(walls) {}
 
   // No list yet, or some particle moved more than skin/2 since the build.
   bool needs_rebuild(const State& s, const Box& box) const;
@@ -52,6 +55,11 @@ class VerletList {
   // per row.
   static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
   const NeighborList& terms() const { return terms_; }
+  // Row i: its slots whose pair may come closer than `touch` before the next
+  // build (closer than touch + skin at the build), ascending. The force
+  // kernel looks for contacts among these only: a quarter to a half of all
+  // slots.
+  const NeighborList& touching() const { return touching_; }
   const std::vector<std::uint32_t>& term_row() const { return term_row_; }  // whose row an entry is in
   const std::vector<std::uint32_t>& wall_rows() const { return wall_rows_; }  // rows with a wall term, ascending
   const std::vector<double>& ref_x() const { return rx_; }
@@ -60,13 +68,14 @@ class VerletList {
   std::int64_t builds() const { return builds_; }
 
  private:
-  double r_cut_, skin_;
+  double r_cut_, skin_, touch_;
   WallReach walls_;
   std::vector<double> rx_, ry_, rz_;
-  NeighborList pairs_, terms_;
+  NeighborList pairs_, terms_, touching_;
   std::vector<std::uint32_t> owner_;
   std::vector<std::uint32_t> term_row_, wall_rows_;
   void build_terms();
+  void build_touching(const Box& box);
   std::int64_t builds_ = 0;
 };
 
