@@ -1,9 +1,7 @@
 #include "cell_order.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
-#include <cmath>
+#include <array>
 
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
@@ -73,22 +71,11 @@ void CellOrder::build_half_list(std::span<const double> x, std::span<const doubl
   const double rc2 = cutoff_ * cutoff_, lx = lx_, ly = ly_, hx = 0.5 * lx, hy = 0.5 * ly;
   int ox[3], oy[3];
   const int nox = periodic_offsets(nx_, ox), noy = periodic_offsets(ny_, oy);
-  std::vector<std::uint32_t> count(n, 0);
-  out.offset.assign(n + 1, 0);
-  // Each thread collects the rows of a contiguous block of particles, then
-  // copies them into place: rows do not depend on the split.
-#pragma omp parallel if (n >= kMinParallel)
-  {
-    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
-    std::vector<std::uint32_t> rows;
-    rows.reserve(8 * (last - first));
-    std::vector<std::uint32_t> scratch;  // room for a row's candidates; its neighbours end up in front
-    Run runs[9];
-    int nruns = 0;
-    std::uint32_t cell = UINT32_MAX;  // none yet
-    for (std::size_t i = first; i < last; ++i) {
+  collect_rows(n, out, [&] {
+    // The runs around the last particle's cell (UINT32_MAX: none yet), and
+    // room for a row's candidates, its neighbours moved to the front.
+    return [&, runs = std::array<Run, 9>{}, nruns = 0, cell = std::uint32_t{UINT32_MAX},
+            scratch = std::vector<std::uint32_t>{}](std::size_t i, std::vector<std::uint32_t>& rows) mutable {
       if (cell_[i] != cell) {  // the runs of a new cell, in ascending order
         cell = cell_[i];
         const int ix = static_cast<int>(cell / (static_cast<std::uint32_t>(ny_) * nz_));
@@ -124,16 +111,9 @@ void CellOrder::build_half_list(std::span<const double> x, std::span<const doubl
           m += dx * dx + dy * dy + dz * dz < rc2;
         }
       rows.insert(rows.end(), row, row + m);
-      count[i] = static_cast<std::uint32_t>(m);
-    }
-#pragma omp barrier
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
-      out.index.resize(out.offset[n]);
-    }
-    std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[first]);
-  }
+      return m;
+    };
+  });
 }
 
 }  // namespace granvdw

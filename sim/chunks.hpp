@@ -8,11 +8,12 @@
 // project's VMs), where chunks dealt out round robin ran the thesis gas 1.9x
 // slower on 2 threads. The ranges follow the measured speeds of the previous
 // calls, since the two cores need not be equally fast and a plug makes some
-// particles dearer; what a call's jitter still leaves over (an interrupt, a
-// core the hypervisor lends elsewhere for a while) a thread that has run out
-// takes from the back of the range before its own, whose particles border
-// its own in space. Who runs which chunk never changes a result: every loop
-// run this way writes per-particle (or per-row) outputs only.
+// particles dearer. What one call's jitter leaves over (an interrupt, a core
+// lent elsewhere for a while) a thread that has run out takes from the back
+// of the range before its own, whose particles border its own in space
+// (docs/performance.md: no gain on an idle machine, 1.1-1.2x with the other
+// core busy). Who runs which chunk never changes a result: every loop run
+// this way writes per-particle (or per-row) outputs only.
 #include <omp.h>
 
 #include <atomic>

@@ -1,9 +1,9 @@
 #include "granvdw/neighbor_list.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <omp.h>
 
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
@@ -122,24 +122,13 @@ void build_list(std::span<const double> x, std::span<const double> y, std::span<
   grid.build(x, y, z, box, cutoff);
   const double rc2 = cutoff * cutoff, hx = 0.5 * box.lx, hy = 0.5 * box.ly;
 
-  // One pass: each thread collects the rows of a contiguous block of
-  // particles, then copies them into place; rows do not depend on the split.
-  std::vector<std::uint32_t> count(n, 0);
-  out.offset.assign(n + 1, 0);
-#pragma omp parallel if (n >= kMinParallel)
-  {
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
-    std::vector<std::uint32_t> rows;
-    rows.reserve(16 * (last - first));
-    std::span<const std::uint32_t> near[27];
-    int nc = 0;
-    std::size_t cell = SIZE_MAX;  // none yet
-    for (std::size_t i = first; i < last; ++i) {
+  collect_rows(n, out, [&] {
+    // The spans around the last particle's cell (SIZE_MAX: none yet).
+    return [&, near = std::array<std::span<const std::uint32_t>, 27>{}, nc = 0, cell = std::size_t{SIZE_MAX}](
+               std::size_t i, std::vector<std::uint32_t>& rows) mutable {
       if (grid.cell_of(i) != cell) {  // neighbours in memory often share a cell
         cell = grid.cell_of(i);
-        nc = grid.neighbor_particles(cell, near);
+        nc = grid.neighbor_particles(cell, near.data());
       }
       const std::size_t row_start = rows.size();
       std::size_t candidates = 0;
@@ -162,16 +151,9 @@ void build_list(std::span<const double> x, std::span<const double> y, std::span<
         }
       rows.resize(row_start + m);
       std::sort(rows.begin() + static_cast<std::ptrdiff_t>(row_start), rows.end());
-      count[i] = static_cast<std::uint32_t>(m);
-    }
-#pragma omp barrier
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
-      out.index.resize(out.offset[n]);
-    }
-    std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[first]);
-  }
+      return m;
+    };
+  });
 }
 
 }  // namespace

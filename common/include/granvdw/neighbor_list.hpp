@@ -2,12 +2,16 @@
 // Neighbour search shared by the simulator (Verlet list with skin) and the
 // analyzer (bonds within r_c): a cell grid, periodic in x and y, open in z,
 // and a full neighbour list in compressed-row form.
+#include <omp.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "granvdw/box.hpp"
+#include "granvdw/parallel.hpp"
 
 namespace granvdw {
 
@@ -24,6 +28,34 @@ struct NeighborList {
   }
   std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
 };
+
+// Fills `out` with rows 0..n-1 in parallel: each thread makes its own
+// `rows_maker()` (a callable with the thread's scratch) and calls it as
+// append(i, rows) for a contiguous block of rows i in order, appending row
+// i's entries to `rows` and returning their number. The blocks are then
+// copied into place, so the list does not depend on the thread count.
+template <class RowsMaker>
+void collect_rows(std::size_t n, NeighborList& out, RowsMaker&& rows_maker) {
+  std::vector<std::uint32_t> count(n, 0);
+  out.offset.assign(n + 1, 0);
+#pragma omp parallel if (n >= kMinParallel)
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t first = n * t / threads, last = n * (t + 1) / threads;
+    std::vector<std::uint32_t> rows;
+    rows.reserve(8 * (last - first));
+    auto append = rows_maker();
+    for (std::size_t i = first; i < last; ++i) count[i] = static_cast<std::uint32_t>(append(i, rows));
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
+      out.index.resize(out.offset[n]);
+    }
+    std::copy(rows.begin(), rows.end(), out.index.begin() + out.offset[first]);
+  }
+}
 
 // Cells of edge >= cutoff. Periodic directions use the minimum image, so the
 // cut-off must stay below half of lx and ly.
