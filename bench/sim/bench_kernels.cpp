@@ -1,12 +1,14 @@
 // Google Benchmark of the simulator's kernels on the thesis system
 // (160 d x 20 d x 18.5 d, phi = 0.16, N = 18090), counters in particle-steps/s:
-// force pass, neighbour-list build (with the cell sort), and a whole step.
+// force pass, neighbour-list build (of particles in cell order), and a whole
+// step.
 // States: the random gas, and a crystal plug (half of N, fcc) plus gas, the
 // densest contact load a PC-G state puts on the kernels. Not a test: run
 // build/bench/sim/bench_sim_kernels [--benchmark_filter=...].
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include "cell_order.hpp"
 #include "granvdw/config.hpp"
 #include "init.hpp"
 #include "simulation.hpp"
@@ -50,12 +52,55 @@ void BM_Forces(benchmark::State& st) {
   set_rate(st, sim.state().size());
 }
 
+// The state as the simulation's list build sees it: sorted in the list's
+// cell order just before (else the build falls back to the cell grid).
+State in_cell_order(const Simulation& sim) {
+  State s = sim.state();
+  CellOrder cells;
+  cells.compute(s.x, s.y, s.z, sim.box(), sim.verlet().reach());
+  const std::vector<std::uint32_t> order = cells.order();
+  for (auto* field : s.fields()) {
+    std::vector<double> sorted(field->size());
+    for (std::size_t k = 0; k < sorted.size(); ++k) sorted[k] = (*field)[order[k]];
+    field->swap(sorted);
+  }
+  return s;
+}
+
 void BM_ListBuild(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(1)));
-  Simulation sim = settled(st.range(0) != 0);
+  const Simulation sim = settled(st.range(0) != 0);
   const Box b = sim.box();
-  for (auto _ : st) sim.verlet().build(sim.state(), b);
-  set_rate(st, sim.state().size());
+  const State s = in_cell_order(sim);
+  VerletList list = sim.verlet();
+  for (auto _ : st) list.build(s, b);
+  set_rate(st, s.size());
+}
+
+// The half list alone, from the cell order's runs and, as its peer, from
+// the common cell grid (the same list).
+void BM_HalfList(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  const Simulation sim = settled(st.range(0) != 0);
+  const Box b = sim.box();
+  const State s = in_cell_order(sim);
+  const double reach = sim.verlet().reach();
+  NeighborList list;
+  for (auto _ : st) {
+    CellOrder cells;
+    cells.compute(s.x, s.y, s.z, b, reach);
+    cells.build_half_list(s.x, s.y, s.z, list);
+  }
+  set_rate(st, s.size());
+}
+
+void BM_HalfListCellGrid(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(1)));
+  const Simulation sim = settled(st.range(0) != 0);
+  const State s = in_cell_order(sim);
+  NeighborList list;
+  for (auto _ : st) build_half_neighbor_list(s.x, s.y, s.z, sim.box(), sim.verlet().reach(), list);
+  set_rate(st, s.size());
 }
 
 // Args: {crystal plug?, threads}
@@ -63,6 +108,8 @@ void BM_ListBuild(benchmark::State& st) {
 BENCHMARK(BM_Step) GRANVDW_ARGS;
 BENCHMARK(BM_Forces) GRANVDW_ARGS;
 BENCHMARK(BM_ListBuild) GRANVDW_ARGS;
+BENCHMARK(BM_HalfList) GRANVDW_ARGS;
+BENCHMARK(BM_HalfListCellGrid) GRANVDW_ARGS;
 
 }  // namespace
 }  // namespace granvdw
