@@ -8,6 +8,7 @@ add_library(granvdw_sim STATIC
   run.cpp
   signals.cpp
   simulation.cpp
+  state.cpp
   verlet_list.cpp
 )
 target_include_directories(granvdw_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

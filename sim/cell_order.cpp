@@ -9,52 +9,38 @@
 namespace granvdw {
 namespace {
 
-// Offsets that reach each cell of a periodic row of n cells once.
-int periodic_offsets(int n, int out[3]) {
-  const int count = std::min(n, 3);
-  for (int k = 0; k < count; ++k) out[k] = count == 3 ? k - 1 : k;
-  return count;
-}
-
 struct Run {
-  std::uint32_t begin, end;
+  std::uint32_t begin, end;  // particles [begin, end)
 };
 
 }  // namespace
 
-// Cells as CellGrid draws them (common/), numbered with x slowest.
 void CellOrder::compute(std::span<const double> x, std::span<const double> y, std::span<const double> z,
                         const Box& box, double cutoff) {
   const std::size_t n = x.size();
-  if (!(cutoff > 0) || cutoff >= 0.5 * std::min(box.lx, box.ly))
-    fail("neighbour search", "cut-off must be positive and below half the periodic box edges");
+  const CellGeometry g(z, box, cutoff);
   cutoff_ = cutoff;
   lx_ = box.lx;
   ly_ = box.ly;
-  nx_ = std::max(1, static_cast<int>(box.lx / cutoff));
-  ny_ = std::max(1, static_cast<int>(box.ly / cutoff));
-  double zmin = box.zlo, zmax = box.zhi;
-  for (std::size_t i = 0; i < n; ++i) {
-    zmin = std::min(zmin, z[i]);
-    zmax = std::max(zmax, z[i]);
-  }
-  nz_ = std::max(1, static_cast<int>((zmax - zmin) / cutoff));
-  const double hx = box.lx / nx_, hy = box.ly / ny_, hz = std::max((zmax - zmin) / nz_, cutoff);
+  nx_ = g.nx;
+  ny_ = g.ny;
+  nz_ = g.nz;
   cell_.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    const int ix = std::clamp(static_cast<int>(Box::wrap(x[i], box.lx) / hx), 0, nx_ - 1);
-    const int iy = std::clamp(static_cast<int>(Box::wrap(y[i], box.ly) / hy), 0, ny_ - 1);
-    const int iz = std::clamp(static_cast<int>((z[i] - zmin) / hz), 0, nz_ - 1);
-    cell_[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(ix) * ny_ + iy) * nz_ + iz);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    cell_[i] = static_cast<std::uint32_t>((static_cast<std::size_t>(g.ix(x[i])) * ny_ + g.iy(y[i])) * nz_ +
+                                          g.iz(z[i]));
   start_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_ + 1, 0);
-  sorted_ = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    ++start_[cell_[i] + 1];
-    sorted_ = sorted_ && (i == 0 || cell_[i - 1] <= cell_[i]);
-  }
+  for (const std::uint32_t c : cell_) ++start_[c + 1];
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  sorted_ = std::is_sorted(cell_.begin(), cell_.end());
+}
+
+void CellOrder::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<std::uint32_t> cell(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) cell[k] = cell_[order[k]];
+  cell_.swap(cell);
+  sorted_ = std::is_sorted(cell_.begin(), cell_.end());
 }
 
 std::vector<std::uint32_t> CellOrder::order() const {

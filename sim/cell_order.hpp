@@ -1,6 +1,6 @@
 #pragma once
-// The simulator's particle order: cells of edge >= the Verlet list's reach,
-// taken with x slowest and z fastest, ascending index within a cell. The box
+// The simulator's particle order: cells of edge >= the Verlet list's reach
+// (CellGeometry, as CellGrid draws them), taken with x slowest and z fastest, ascending index within a cell. The box
 // is long in x, so a particle's partners lie within about one y-z
 // cross-section (~150 particles in the thesis box) in index, and the threads'
 // ranges (chunks.hpp) meet at small y-z faces. Once the particles are in this
@@ -25,6 +25,9 @@ class CellOrder {
 
   // Particle indices in cell order.
   std::vector<std::uint32_t> order() const;
+  // Describes the particles after they are reordered as particle k <-
+  // particle order[k] (for order(): in cell order).
+  void permute(const std::vector<std::uint32_t>& order);
   // Whether the particles are in cell order already.
   bool sorted() const { return sorted_; }
 

@@ -57,7 +57,7 @@ bool ThreadRanges::claim(std::size_t thread, Chunk& c) {
 // second), averaged over the last ten calls or so: one call's time jitters by
 // ~10 %, and cuts chasing it would move the ranges at every step.
 void ThreadRanges::rebalance() {
-  const std::size_t threads = seconds_.size();
+  const std::size_t threads = threads_;
   if (threads < 2) return;
   if (speed_.size() != threads) speed_.assign(threads, 0.0);
   double total = 0;

@@ -98,35 +98,23 @@ Walls Simulation::walls_now() const {
   return Walls{drive_.bottom(t), drive_.top(t), drive_.velocity(t), p_.lx, p_.ly};
 }
 
+// Before each build the particles are put in the list's cell order
+// (cell_order.hpp): neighbours in space become neighbours in memory, so the
+// pair loop's reads of partners and the gather of reactions stay in cache,
+// and the list is built from runs of consecutive indices.
 void Simulation::update_list(const Walls& w) {
   const Box b{p_.lx, p_.ly, w.zlo, w.zhi};
   const bool rebuild = check_list_ ? verlet_.needs_rebuild(s_, b) : stale_list_;
   check_list_ = stale_list_ = false;
   if (!rebuild) return;
-  sort_by_cell(b);
-  verlet_.build(s_, b);
-}
-
-// Neighbours in space become neighbours in memory (cell_order.hpp): the
-// pair loop's reads of partners and the gather of reactions then stay in
-// cache, and the list is built from runs of consecutive indices.
-void Simulation::sort_by_cell(const Box& b) {
   CellOrder cells;
   cells.compute(s_.x, s_.y, s_.z, b, verlet_.reach());
-  if (cells.sorted()) return;
-  const std::vector<std::uint32_t> order = cells.order();
-  const std::size_t n = s_.size();
-  std::vector<double> tmp(n);
-  for (auto* field : s_.fields()) {
-    const double* from = field->data();
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-    for (std::size_t k = 0; k < n; ++k) tmp[k] = from[order[k]];
-    field->swap(tmp);
+  if (!cells.sorted()) {
+    const std::vector<std::uint32_t> order = cells.order();
+    s_.reorder(order);
+    cells.permute(order);
   }
-  std::vector<std::uint32_t> id(n);
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-  for (std::size_t k = 0; k < n; ++k) id[k] = s_.id[order[k]];
-  s_.id.swap(id);
+  verlet_.build(s_, b, cells);
 }
 
 State Simulation::state_by_id() const {

@@ -56,7 +56,6 @@ class Simulation {
  private:
   Walls walls_now() const;
   void update_list(const Walls& w);
-  void sort_by_cell(const Box& b);
   void finish_step(bool stale);
   Params p_;
   ForceField ff_;

@@ -25,6 +25,8 @@ struct State {
     id.resize(n);
     for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::uint32_t>(i);
   }
+  // Particle k becomes the particle that was at order[k], in every field.
+  void reorder(const std::vector<std::uint32_t>& order);
   // Every per-particle floating-point field, for permuting and copying.
   std::array<std::vector<double>*, 11> fields() {
     return {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &dissipated, &wall_work};

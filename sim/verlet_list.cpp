@@ -4,11 +4,18 @@
 
 #include <algorithm>
 
-#include "cell_order.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
 
 namespace granvdw {
+
+void VerletList::build(const State& s, const Box& box, const CellOrder& cells) {
+  rx_ = s.x;
+  ry_ = s.y;
+  rz_ = s.z;
+  cells.build_half_list(rx_, ry_, rz_, pairs_);
+  build_rest(box);
+}
 
 void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::vector<double> z,
                             const Box& box) {
@@ -21,6 +28,10 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
     cells.build_half_list(rx_, ry_, rz_, pairs_);
   else  // the same list, found through a cell grid
     build_half_neighbor_list(rx_, ry_, rz_, box, reach(), pairs_);
+  build_rest(box);
+}
+
+void VerletList::build_rest(const Box& box) {
   const std::size_t n = rx_.size();
   owner_.resize(pairs_.index.size());
 #pragma omp parallel for schedule(static) if (n >= kMinParallel)
@@ -32,33 +43,25 @@ void VerletList::build_from(std::vector<double> x, std::vector<double> y, std::v
 }
 
 void VerletList::build_touching(const Box& box) {
-  const std::size_t n = rx_.size();
   // Each partner moves less than skin/2 before the next build; 1 % more
   // covers rounding.
   const double limit = touch_ + 1.01 * skin_, limit2 = limit * limit;
-  std::vector<std::uint8_t> close(pairs_.index.size());
-  touching_.offset.assign(n + 1, 0);
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t count = 0;
-    for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) {
-      const std::uint32_t j = pairs_.index[q];
-      double dx = rx_[j] - rx_[i], dy = ry_[j] - ry_[i];
-      const double dz = rz_[j] - rz_[i];
-      box.minimum_image(dx, dy);
-      close[q] = dx * dx + dy * dy + dz * dz < limit2;
-      count += close[q];
-    }
-    touching_.offset[i + 1] = count;
-  }
-  for (std::size_t i = 0; i < n; ++i) touching_.offset[i + 1] += touching_.offset[i];
-  touching_.index.resize(touching_.offset[n]);
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t e = touching_.offset[i];
-    for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q)
-      if (close[q]) touching_.index[e++] = q;
-  }
+  collect_rows(rx_.size(), touching_, [&] {
+    return [&](std::size_t i, std::vector<std::uint32_t>& rows) {
+      std::size_t count = 0;
+      for (std::uint32_t q = pairs_.offset[i]; q < pairs_.offset[i + 1]; ++q) {
+        const std::uint32_t j = pairs_.index[q];
+        double dx = rx_[j] - rx_[i], dy = ry_[j] - ry_[i];
+        const double dz = rz_[j] - rz_[i];
+        box.minimum_image(dx, dy);
+        if (dx * dx + dy * dy + dz * dz < limit2) {
+          rows.push_back(q);
+          ++count;
+        }
+      }
+      return count;
+    };
+  });
 }
 
 // In parallel over blocks of rows [a, b): a row's reactions are the slots
@@ -72,12 +75,12 @@ void VerletList::build_terms() {
   const auto pairs = static_cast<std::uint32_t>(pairs_.index.size());
   const std::vector<std::uint32_t>& off = pairs_.offset;
   const std::vector<std::uint32_t>& partner = pairs_.index;
-  // reach[i]: the highest partner in rows 0..i (non-decreasing).
-  std::vector<std::uint32_t> reach(n);
+  // highest[i]: the highest partner in rows 0..i (non-decreasing).
+  std::vector<std::uint32_t> highest(n);
   std::uint32_t top = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (off[i + 1] > off[i]) top = std::max(top, partner[off[i + 1] - 1]);
-    reach[i] = top;
+    highest[i] = top;
   }
   std::vector<std::uint32_t> incoming(n, 0), place(n);
   std::vector<std::uint8_t> wall(n);
@@ -91,7 +94,7 @@ void VerletList::build_terms() {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t a = n * t / threads, b = n * (t + 1) / threads;
     const std::size_t lowest = static_cast<std::size_t>(
-        std::lower_bound(reach.begin(), reach.begin() + static_cast<std::ptrdiff_t>(b), a) - reach.begin());
+        std::lower_bound(highest.begin(), highest.begin() + static_cast<std::ptrdiff_t>(b), a) - highest.begin());
     const auto for_each_reaction = [&](auto&& f) {  // slot q naming row j in [a, b), ascending q
       for (std::uint32_t q = off[std::min(lowest, b)]; q < off[b]; ++q)
         if (partner[q] >= a && partner[q] < b) f(q, partner[q]);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "cell_order.hpp"
 #include "granvdw/neighbor_list.hpp"
 #include "state.hpp"
 
@@ -29,8 +30,9 @@ class VerletList {
 
   // No list yet, or some particle moved more than skin/2 since the build.
   bool needs_rebuild(const State& s, const Box& box) const;
-  void build(const State& s, const Box& box) { build_from(s.x, s.y, s.z, box); }
-  // Rebuild from stored reference positions (resume).
+  // Build from the state's positions, which `cells` describe in cell order.
+  void build(const State& s, const Box& box, const CellOrder& cells);
+  // Rebuild from stored reference positions (resume), in whatever order.
   void build_from(std::vector<double> x, std::vector<double> y, std::vector<double> z, const Box& box);
   // Squared displacement of particle i from its reference position.
   double displacement2(const State& s, const Box& box, std::size_t i) const {
@@ -74,6 +76,7 @@ class VerletList {
   NeighborList pairs_, terms_, touching_;
   std::vector<std::uint32_t> owner_;
   std::vector<std::uint32_t> term_row_, wall_rows_;
+  void build_rest(const Box& box);  // what follows from the pairs
   void build_terms();
   void build_touching(const Box& box);
   std::int64_t builds_ = 0;

@@ -53,27 +53,27 @@ void BM_Forces(benchmark::State& st) {
 }
 
 // The state as the simulation's list build sees it: sorted in the list's
-// cell order just before (else the build falls back to the cell grid).
+// cell order just before.
 State in_cell_order(const Simulation& sim) {
   State s = sim.state();
   CellOrder cells;
   cells.compute(s.x, s.y, s.z, sim.box(), sim.verlet().reach());
-  const std::vector<std::uint32_t> order = cells.order();
-  for (auto* field : s.fields()) {
-    std::vector<double> sorted(field->size());
-    for (std::size_t k = 0; k < sorted.size(); ++k) sorted[k] = (*field)[order[k]];
-    field->swap(sorted);
-  }
+  s.reorder(cells.order());
   return s;
 }
 
+// A list build as the simulation runs it: the cells, then the list.
 void BM_ListBuild(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(1)));
   const Simulation sim = settled(st.range(0) != 0);
   const Box b = sim.box();
   const State s = in_cell_order(sim);
   VerletList list = sim.verlet();
-  for (auto _ : st) list.build(s, b);
+  for (auto _ : st) {
+    CellOrder cells;
+    cells.compute(s.x, s.y, s.z, b, list.reach());
+    list.build(s, b, cells);
+  }
   set_rate(st, s.size());
 }
 

@@ -9,47 +9,41 @@
 #include "granvdw/parallel.hpp"
 
 namespace granvdw {
-namespace {
-
-// Offsets that visit each cell of a periodic row of n cells exactly once.
 int periodic_offsets(int n, int out[3]) {
-  if (n == 1) { out[0] = 0; return 1; }
-  if (n == 2) { out[0] = 0; out[1] = 1; return 2; }
-  out[0] = -1; out[1] = 0; out[2] = 1;
-  return 3;
+  const int count = std::min(n, 3);
+  for (int k = 0; k < count; ++k) out[k] = count == 3 ? k - 1 : k;
+  return count;
 }
 
-}  // namespace
+CellGeometry::CellGeometry(std::span<const double> z, const Box& box, double cutoff) : lx(box.lx), ly(box.ly) {
+  if (!(cutoff > 0) || cutoff >= 0.5 * std::min(box.lx, box.ly))
+    fail("neighbour search", "cut-off must be positive and below half the periodic box edges");
+  nx = std::max(1, static_cast<int>(box.lx / cutoff));
+  ny = std::max(1, static_cast<int>(box.ly / cutoff));
+  hx = box.lx / nx;
+  hy = box.ly / ny;
+  double zmax = box.zhi;
+  zmin = box.zlo;
+  for (const double zi : z) {
+    zmin = std::min(zmin, zi);
+    zmax = std::max(zmax, zi);
+  }
+  nz = std::max(1, static_cast<int>((zmax - zmin) / cutoff));
+  hz = std::max((zmax - zmin) / nz, cutoff);
+}
 
 void CellGrid::build(std::span<const double> x, std::span<const double> y,
                      std::span<const double> z, const Box& box, double cutoff) {
   const std::size_t n = x.size();
-  if (!(cutoff > 0) || cutoff >= 0.5 * std::min(box.lx, box.ly))
-    fail("neighbour search", "cut-off must be positive and below half the periodic box edges");
-  nx_ = std::max(1, static_cast<int>(box.lx / cutoff));
-  ny_ = std::max(1, static_cast<int>(box.ly / cutoff));
-  hx_ = box.lx / nx_;
-  hy_ = box.ly / ny_;
-  double zmin = box.zlo, zmax = box.zhi;
-  for (std::size_t i = 0; i < n; ++i) {
-    zmin = std::min(zmin, z[i]);
-    zmax = std::max(zmax, z[i]);
-  }
-  zmin_ = zmin;
-  nz_ = std::max(1, static_cast<int>((zmax - zmin) / cutoff));
-  hz_ = std::max((zmax - zmin) / nz_, cutoff);
-
+  const CellGeometry g(z, box, cutoff);
+  nx_ = g.nx;
+  ny_ = g.ny;
+  nz_ = g.nz;
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_ * nz_;
   cell_of_.resize(n);
   start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    int ix = static_cast<int>(Box::wrap(x[i], box.lx) / hx_);
-    int iy = static_cast<int>(Box::wrap(y[i], box.ly) / hy_);
-    int iz = static_cast<int>((z[i] - zmin_) / hz_);
-    ix = std::clamp(ix, 0, nx_ - 1);
-    iy = std::clamp(iy, 0, ny_ - 1);
-    iz = std::clamp(iz, 0, nz_ - 1);
-    const std::size_t c = (static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix;
+    const std::size_t c = (static_cast<std::size_t>(g.iz(z[i])) * ny_ + g.iy(y[i])) * nx_ + g.ix(x[i]);
     cell_of_[i] = static_cast<std::uint32_t>(c);
     ++start_[c + 1];
   }

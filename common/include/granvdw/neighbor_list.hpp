@@ -57,8 +57,26 @@ void collect_rows(std::size_t n, NeighborList& out, RowsMaker&& rows_maker) {
   }
 }
 
-// Cells of edge >= cutoff. Periodic directions use the minimum image, so the
-// cut-off must stay below half of lx and ly.
+// Cells of edge >= cutoff over a box, periodic in x and y; in z from the
+// lower wall (or the lowest centre below it) to the upper wall (or the
+// highest centre above it). Periodic directions use the minimum image, so the
+// cut-off must stay below half of lx and ly. The one definition of the cells
+// for CellGrid and the simulator's cell order.
+struct CellGeometry {
+  CellGeometry(std::span<const double> z, const Box& box, double cutoff);
+  int nx, ny, nz;
+  double lx, ly, hx, hy, hz, zmin;
+  // The cell coordinates of a centre.
+  int ix(double x) const { return std::clamp(static_cast<int>(Box::wrap(x, lx) / hx), 0, nx - 1); }
+  int iy(double y) const { return std::clamp(static_cast<int>(Box::wrap(y, ly) / hy), 0, ny - 1); }
+  int iz(double z) const { return std::clamp(static_cast<int>((z - zmin) / hz), 0, nz - 1); }
+};
+
+// Offsets that reach each cell of a periodic row of n cells once: -1, 0, 1,
+// or fewer where the row is shorter than three cells. Returns their number.
+int periodic_offsets(int n, int out[3]);
+
+// Cells of edge >= cutoff (CellGeometry), numbered with z slowest.
 class CellGrid {
  public:
   void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
@@ -87,7 +105,6 @@ class CellGrid {
   };
   Stencil stencil(std::size_t c) const;
   int nx_ = 0, ny_ = 0, nz_ = 0;
-  double zmin_ = 0, hx_ = 0, hy_ = 0, hz_ = 0;
   std::vector<std::uint32_t> cell_of_, start_, sorted_;
 };
 
