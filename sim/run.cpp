@@ -57,8 +57,13 @@ int run(const RunOptions& opt) {
   State initial;
   std::string rng_state, origin;
   std::optional<Checkpoint> ckpt;
+  bool new_file = true;
   if (opt.resume) {
-    if (!std::filesystem::exists(opt.output)) fail(opt.output, "no trajectory to resume");
+    // A checkpoint without its trajectory (a run carried to another machine as its
+    // checkpoint alone) continues into a new trajectory that starts at the checkpoint.
+    if (!std::filesystem::exists(opt.output) && !std::filesystem::exists(ckpt_path))
+      fail(opt.output, "no trajectory and no checkpoint " + ckpt_path + " to resume");
+    new_file = !std::filesystem::exists(opt.output);
     ckpt = read_checkpoint(ckpt_path);
     const Config saved = parse_config(ckpt->config_toml, ckpt_path);
     std::vector<std::string> bad;
@@ -80,7 +85,8 @@ int run(const RunOptions& opt) {
       fail("run.steps", "the checkpoint is at step " + std::to_string(ckpt->state.step) + ", beyond run.steps");
     initial = ckpt->state;
     rng_state = ckpt->rng_state;
-    origin = "resumed from " + ckpt_path + " at step " + std::to_string(initial.step);
+    origin = "resumed from " + ckpt_path + " at step " + std::to_string(initial.step) +
+             (new_file ? " into a new trajectory" : "");
   } else {
     if (std::filesystem::exists(opt.output) && !opt.force)
       fail(opt.output, "exists; refusing to overwrite a trajectory (use --force, or --resume to continue it)");
@@ -114,8 +120,8 @@ int run(const RunOptions& opt) {
   layout.config_toml = config_toml;
   layout.observables = observables();
   const std::int64_t first = sim.step();
-  H5mdWriter out = ckpt ? H5mdWriter::append(opt.output, layout, first - 1)
-                        : H5mdWriter::create(opt.output, layout, opt.force);
+  H5mdWriter out = new_file ? H5mdWriter::create(opt.output, layout, opt.force)
+                            : H5mdWriter::append(opt.output, layout, first - 1);
   if (!ckpt && std::filesystem::exists(ckpt_path)) std::filesystem::remove(ckpt_path);
 
   signals::install();

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# One validation state point in the background-friendly form used by docs/validation.md:
+#   data/validation/run-point.sh NAME STEPS [--set key=value]...
+# writes out/validation/NAME.h5 (+ .ckpt, .log) from data/thesis.toml with the overrides,
+# one thread, niced. If out/validation/NAME.h5.ckpt or data/validation/NAME.h5.ckpt exists
+# the run is resumed from it (a later session continues a committed checkpoint).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+name=$1; steps=$2; shift 2
+sets=()
+for s in "$@"; do sets+=(--set "$s"); done
+out=out/validation/$name.h5
+mkdir -p out/validation
+sim=${GRANVDW_SIM:-build/sim/granvdw-sim}
+common=(data/thesis.toml -o "$out" --threads 1 --quiet "${sets[@]}"
+        --set run.steps="$steps" --set output.snapshot_every=50000
+        --set output.thermo_every=10000 --set output.checkpoint_every=250000
+        --set output.double_precision=false)
+resume=()
+if [[ -f $out.ckpt ]]; then
+  resume=(--resume)
+elif [[ -f data/validation/$name.h5.ckpt ]]; then
+  # A committed checkpoint from an earlier session: continue from its state.
+  cp "data/validation/$name.h5.ckpt" "$out.ckpt"
+  rm -f "$out"
+  resume=(--resume)
+fi
+echo "$(date -u +%FT%TZ) start $name steps=$steps $* ${resume[*]}" >> "out/validation/$name.log"
+nice -n 19 "$sim" "${common[@]}" "${resume[@]}" >> "out/validation/$name.log" 2>&1
+echo "$(date -u +%FT%TZ) end $name rc=$?" >> "out/validation/$name.log"
