@@ -1,6 +1,6 @@
 #!/bin/bash
 # Reduced-box validation runs (physics.md: peer runs in a 40 d x 10 d box, phi = 0.16).
-cd /work/main
+cd "$(dirname "$0")/../.."
 for A in 0.36 0.50 0.60; do
   nice -n 10 build/sim/granvdw-sim data/demo.toml -o out/validation/A$A.h5 --force --quiet --threads 1 \
     --set drive.amplitude=$A --set run.steps=3000000 --set output.snapshot_every=50000 \

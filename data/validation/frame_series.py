@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Quick per-frame structure series of validation runs, readable while they run.
+
+For each trajectory and every k-th frame: the gas fraction (particles in
+aggregates of fewer than 10 particles, neighbours within 1.01 d, as the
+classifier's gas_fraction), the largest aggregate, the mean coordination of
+the rest, and the x extent of the largest aggregate. A cheap monitor for
+long runs; labels come from `granvdw-analyze classify`.
+
+    data/validation/frame_series.py out/validation/RUN.h5 [--every 10] [--csv OUT.csv]
+"""
+import argparse
+import os
+
+os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")  # read runs that are still writing
+
+import h5py
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+
+def frame_row(pos, edges, d, rc=1.01, aggregate_min=10):
+    lx, ly, lz = edges
+    p = pos.copy()
+    p[:, 0] %= lx
+    p[:, 1] %= ly
+    p[:, 2] -= p[:, 2].min()
+    # z is not periodic: a box twice the slab keeps images from meeting.
+    tree = cKDTree(p, boxsize=[lx, ly, 2 * lz + 10 * d])
+    pairs = tree.query_pairs(rc * d, output_type="ndarray")
+    n = len(p)
+    g = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, lab = connected_components(g, directed=False)
+    sizes = np.bincount(lab)
+    gas = sizes[lab] < aggregate_min
+    z = np.bincount(pairs.ravel(), minlength=n)
+    big = lab == np.argmax(sizes)
+    # x extent of the largest aggregate: the complement of the largest empty gap.
+    xs = np.sort(p[big, 0])
+    gaps = np.diff(np.concatenate([xs, [xs[0] + lx]]))
+    extent = (lx - gaps.max()) / d
+    return gas.mean(), sizes.max() / n, z[~gas].mean() if (~gas).any() else 0.0, extent
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--every", type=int, default=10, help="every k-th frame")
+    ap.add_argument("--csv", help="write the series of the (single) run here")
+    a = ap.parse_args()
+    for path in a.runs:
+        with h5py.File(path, "r") as f:
+            d = f["parameters/particles"].attrs["diameter"]
+            pos = f["particles/all/position"]
+            steps = pos["step"][()]
+            edges = f["particles/all/box/edges"][()]
+            rows = []
+            for k in list(range(0, len(steps), a.every)) + ([len(steps) - 1] if (len(steps) - 1) % a.every else []):
+                v = pos["value"][k]
+                if not np.all(np.isfinite(v)):
+                    break
+                rows.append((steps[k],) + frame_row(v.astype(float), edges, d))
+        print(f"# {path}")
+        print(f"{'step':>10} {'gas':>6} {'largest':>8} {'Z_dense':>8} {'x_extent/d':>10}")
+        for r in rows:
+            print(f"{r[0]:>10d} {r[1]:6.3f} {r[2]:8.3f} {r[3]:8.2f} {r[4]:10.1f}")
+        if a.csv:
+            np.savetxt(a.csv, np.array(rows), delimiter=",", header="step,gas_fraction,largest_aggregate,z_dense,x_extent_d",
+                       comments="", fmt=["%d", "%.4f", "%.4f", "%.3f", "%.2f"])
+
+
+if __name__ == "__main__":
+    main()
