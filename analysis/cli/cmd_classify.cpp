@@ -1,8 +1,10 @@
 // granvdw-analyze classify: the phase label of a run with its evidence and
 // margin (docs/phases.md), as text, JSON, or a one-row phase-diagram CSV.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "granvdw/error.hpp"
@@ -19,6 +21,7 @@ namespace {
 struct ClassifyCommand {
   std::string input, output, csv, protocol;
   ClassifyCli classify;
+  double start_amplitude = NAN;
   bool json = false, strict = false, quiet = false;
 };
 
@@ -57,18 +60,27 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
                 static_cast<long long>(run.frame_steps().front()), static_cast<long long>(run.frame_steps().back()));
   out += buf;
   std::snprintf(buf, sizeof buf,
-                "  evidence    gas fraction          %.3f\n"
-                "              dense fraction        %.3f  (phi_loc >= dense threshold)\n"
-                "              phi_pmax              %.3f\n"
+                "  evidence    gas (N_b = 0)         %.3f of all (the q6 = 0 peak); phi_gas %.4f outside the dense part\n"
+                "              aggregate gas         %.3f  (aggregates < aggregate_min)\n"
+                "              dense fraction        %.3f  (phi_loc >= phi_dense)\n"
+                "              phi_pmax              %.3f dense mode, %.3f whole distribution\n"
+                "              q6 peaks (dense)      hcp 0.485: %.3f of it, sharpness %.2f; fcc 0.575: %.3f, %.2f\n"
+                "              Z (r_c)               dense %.2f (%.3f at Z >= 11), all %.2f, aggregate gas %.2f\n"
+                "              Z (g(r) minimum)      r_min %.2f d: mean %.2f, width %.2f, dense %.2f\n"
+                "              g(r) second peak      %.3f (rise from g(r_min), less twice its error)\n"
                 "              crystalline fraction  %.3f  of the dense part (fcc %.3f, hcp %.3f)\n"
-                "              mean Z                gas %.2f, dense %.2f, all %.2f\n"
+                "              solid clusters        %.1f of >= 2 particles, largest %.0f; xi >= 12: %.1f, largest %.0f\n"
                 "              x-profile amplitude   %.3f  (k = %d; a uniform gas gives %.3f)\n"
+                "              plug centre           x amplitude %.2f d (%d swings), z %.2f d (%d swings)\n"
                 "              largest aggregate     %.3f  of the particles\n"
-                "              largest solid cluster %.0f particles\n"
                 "              z-profile waves       rms %.3f, two-peak frames %.2f\n",
-                e.gas_fraction, e.dense_fraction, e.phi_pmax, e.crystalline_fraction, e.fcc_fraction, e.hcp_fraction,
-                e.z_gas, e.z_dense, e.z_mean, e.x_amplitude, e.x_mode, e.x_noise, e.largest_aggregate,
-                e.largest_solid_cluster, e.wave_amplitude, e.two_peak_frames);
+                e.isolated_fraction, e.gas_phi, e.gas_fraction, e.dense_fraction, e.phi_pmax, e.phi_pmax_all,
+                e.q6_hcp.weight, e.q6_hcp.sharpness, e.q6_fcc.weight, e.q6_fcc.sharpness, e.z_dense, e.z12_fraction,
+                e.z_mean, e.z_gas, e.shell.r_min, e.shell.z_mean, e.shell.z_width, e.shell.z_dense,
+                e.shell.second_peak, e.crystalline_fraction, e.fcc_fraction, e.hcp_fraction, e.solid_clusters,
+                e.largest_solid_cluster, e.xi12_clusters, e.largest_xi12_cluster, e.x_amplitude, e.x_mode,
+                e.x_noise, e.plug.x.amplitude, e.plug.x.swings, e.plug.z.amplitude, e.plug.z.swings,
+                e.largest_aggregate, e.wave_amplitude, e.two_peak_frames);
   out += buf;
   const char* lead = "  decisions   ";
   for (const Decision& d : c.decisions()) {
@@ -97,7 +109,8 @@ void criterion_json(io::JsonWriter& j, const Criterion& c) {
   j.end_object();
 }
 
-std::string json_report(const RunClassifier& run, const std::string& protocol, const PhaseThresholds& t) {
+std::string json_report(const RunClassifier& run, const std::string& protocol, double start_amplitude,
+                        const PhaseThresholds& t) {
   const RunParameters& p = run.parameters();
   const Evidence e = run.evidence().evidence();
   const PhaseClassifier& c = run.classifier();
@@ -127,6 +140,7 @@ std::string json_report(const RunClassifier& run, const std::string& protocol, c
   j.key("seed");
   j.value(p.seed);
   text("protocol", protocol.empty() ? p.init_mode : protocol);
+  real("start_A_d", start_amplitude);
   text("vdw_model", p.vdw_model);
   j.key("particles");
   j.value(static_cast<std::int64_t>(e.particles));
@@ -146,23 +160,72 @@ std::string json_report(const RunClassifier& run, const std::string& protocol, c
   j.end_array();
   j.key("evidence");
   j.begin_object();
+  real("isolated_fraction", e.isolated_fraction);
+  real("gas_phi", e.gas_phi);
   real("gas_fraction", e.gas_fraction);
   real("dense_fraction", e.dense_fraction);
   real("phi_pmax", e.phi_pmax);
-  real("crystalline_fraction", e.crystalline_fraction);
-  real("fcc_fraction", e.fcc_fraction);
-  real("hcp_fraction", e.hcp_fraction);
+  real("phi_pmax_all", e.phi_pmax_all);
+  for (const Q6Peak* q : {&e.q6_hcp, &e.q6_fcc}) {
+    j.key(q == &e.q6_hcp ? "q6_hcp" : "q6_fcc");
+    j.begin_object();
+    real("reference", q->reference);
+    real("weight", q->weight);
+    real("sharpness", q->sharpness);
+    j.key("sharp");
+    j.value(q->weight >= t.q6_peak_weight_min && q->sharpness >= t.q6_sharp_min);
+    j.end_object();
+  }
+  real("q6_sharpness", e.q6_sharpness);
   real("z_gas", e.z_gas);
   real("z_dense", e.z_dense);
   real("z_mean", e.z_mean);
+  real("z12_fraction", e.z12_fraction);
+  real("r_gmin", e.shell.r_min);
+  real("g_min", e.shell.g_min);
+  real("gr_second_peak", e.shell.second_peak);
+  real("z_gmin_mean", e.shell.z_mean);
+  real("z_gmin_width", e.shell.z_width);
+  real("z_gmin_dense", e.shell.z_dense);
+  real("crystalline_fraction", e.crystalline_fraction);
+  real("fcc_fraction", e.fcc_fraction);
+  real("hcp_fraction", e.hcp_fraction);
+  real("solid_clusters", e.solid_clusters);
+  real("largest_solid_cluster", e.largest_solid_cluster);
+  real("xi12_clusters", e.xi12_clusters);
+  real("largest_xi12_cluster", e.largest_xi12_cluster);
+  real("largest_aggregate", e.largest_aggregate);
   real("x_amplitude", e.x_amplitude);
   j.key("x_mode");
   j.value(static_cast<std::int64_t>(e.x_mode));
   real("x_noise", e.x_noise);
-  real("largest_aggregate", e.largest_aggregate);
-  real("largest_solid_cluster", e.largest_solid_cluster);
   real("wave_amplitude", e.wave_amplitude);
   real("two_peak_frames", e.two_peak_frames);
+  j.key("plug");
+  j.begin_object();
+  j.key("frames");
+  j.value(static_cast<std::int64_t>(e.plug.frames));
+  real("concentration", e.plug.concentration);
+  for (const auto& [axis, m] : {std::pair{"x", e.plug.x}, std::pair{"z", e.plug.z}}) {
+    j.key(axis);
+    j.begin_object();
+    real("amplitude", m.amplitude);
+    j.key("swings");
+    j.value(static_cast<std::int64_t>(m.swings));
+    j.key("oscillates");
+    j.value(m.oscillates);
+    j.end_object();
+  }
+  const PlugMotion& motion = run.evidence().plug_motion();
+  j.key("x_centre");
+  j.begin_array(true);
+  for (double v : motion.x_centre()) j.value(v);
+  j.end_array();
+  j.key("z_centre");
+  j.begin_array(true);
+  for (double v : motion.z_centre()) j.value(v);
+  j.end_array();
+  j.end_object();
   j.end_object();
   j.key("decisions");
   j.begin_array();
@@ -211,11 +274,11 @@ void run_classify(const ClassifyCommand& o) {
   for (const std::string& w : run.warnings()) log::warn(o.input + ": " + w);
   if (!o.csv.empty()) {
     PhaseTable row;
-    row.add(run, o.protocol);
+    row.add(run, o.protocol, o.start_amplitude);
     row.write_csv(o.csv);
   }
   if (o.json)
-    emit(json_report(run, o.protocol, options.thresholds), o.output);
+    emit(json_report(run, o.protocol, o.start_amplitude, options.thresholds), o.output);
   else if (!o.quiet || !o.output.empty())
     emit(text_report(run, o.protocol), o.output);
 }
@@ -234,6 +297,8 @@ void add_classify_command(CLI::App& app) {
   cmd->add_option("--csv", o->csv, "also write the run as a one-row phase-diagram table (see table)");
   cmd->add_option("--protocol", o->protocol,
                   "initial-state protocol to record (random, anneal, swap; default: the run's init mode)");
+  cmd->add_option("--start-amplitude", o->start_amplitude,
+                  "A/d of the run whose frame started this one (anneal, swap), for the swap test of table");
   cmd->add_flag("--strict", o->strict, "refuse (exit 1) a run whose energies never became steady");
   cmd->add_flag("-q,--quiet", o->quiet, "no report on stdout (with --csv); warnings stay");
   cmd->callback([o] { run_classify(*o); });

@@ -6,12 +6,14 @@
 #include <numbers>
 
 #include "granvdw/error.hpp"
+#include "phase/phase_thresholds.hpp"
 
 namespace granvdw {
 namespace {
 
-// The dense mode of the phi_loc distribution (physics.md section 5).
-constexpr double kDense = 0.3;
+// The dense mode of the phi_loc distribution: the phase classifier's
+// definition (phase/phase_thresholds.hpp), so that both commands count the same part.
+constexpr double kDense = PhaseThresholds{}.phi_dense;
 // Z and xi histograms: one bin per integer 0..24; more would need
 // overlaps no soft contact of this model reaches (counted as overflow).
 constexpr std::size_t kCountBins = 25;
@@ -63,8 +65,8 @@ TrajectoryObservables::TrajectoryObservables(const ObservableSettings& s, const 
   series_.add("solid_fraction", "1", "fraction of solid-like particles (xi >= xi_min)");
   series_.add("cluster_count", "1", "number of solid clusters", true);
   series_.add("largest_cluster", "1", "particles in the largest solid cluster (0 when none)", true);
-  series_.add("dense_fraction", "1", "fraction of particles with phi_loc > 0.3 (the dense mode)");
-  series_.add("phi_pmax", "1", "peak of this frame's phi_loc distribution above 0.3 (NaN when empty)");
+  series_.add("dense_fraction", "1", "fraction of particles with phi_loc >= 0.3 (the dense mode)");
+  series_.add("phi_pmax", "1", "peak of this frame's phi_loc distribution at >= 0.3 (NaN when empty)");
   series_.add("x_mode1", "1", "first Fourier mode |c_1| / c_0 of this frame's x profile");
   series_.add("x_dominant_mode", "1", "k >= 1 of the strongest Fourier mode of this frame's x profile", true);
   series_.add("x_dominant_amplitude", "1", "|c_k| / c_0 of that mode");
@@ -118,7 +120,7 @@ void TrajectoryObservables::add(std::size_t index, const Frame& frame, const Fra
   put("solid_fraction", n ? static_cast<double>(solid_count) / nd : 0.0);
   put("cluster_count", static_cast<double>(a.clusters().count()));
   put("largest_cluster", static_cast<double>(a.clusters().largest()));
-  const auto dense = std::count_if(phi_loc.begin(), phi_loc.end(), [](double p) { return p > kDense; });
+  const auto dense = std::count_if(phi_loc.begin(), phi_loc.end(), [](double p) { return in_dense_part(p, kDense); });
   put("dense_fraction", n ? static_cast<double>(dense) / nd : 0.0);
 
   Histogram this_frame(0, 1, settings_.bins);

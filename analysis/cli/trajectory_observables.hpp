@@ -53,7 +53,7 @@ class TrajectoryObservables {
   const DensityProfile& profile_x() const { return profile_x_; }
   const DensityProfile& profile_z() const { return profile_z_; }
 
-  // Dense-mode peak (phi_loc > 0.3) of the phi_loc distribution over all
+  // Dense-mode peak (phi_loc >= 0.3) of the phi_loc distribution over all
   // frames; empty when no cell is that dense.
   std::optional<double> phi_pmax() const;
 

@@ -4,10 +4,13 @@
 target_sources(granvdw_analysis PRIVATE
   boundary_fit.cpp
   energy_scale.cpp
+  first_shell.cpp
+  frame_spacing.cpp
   phase_classifier.cpp
   phase_evidence.cpp
   phase_table.cpp
   phase_thresholds.cpp
+  plug_motion.cpp
   run_classifier.cpp
   steady_state.cpp
 )

@@ -24,7 +24,15 @@ struct ClassifyCli {
 };
 
 inline void add_classify_options(CLI::App& cmd, ClassifyCli& o) {
-  cmd.add_option("--last", o.options.last, "pool the last LAST frames of the steady part")
+  cmd.add_option("--last", o.options.last, "pool at most LAST frames of the steady part")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--spacing", o.options.spacing,
+                 "steps between pooled frames, at least (the plug's correlation time; 0: consecutive frames)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--min-frames", o.options.min_frames,
+                 "fewer frames that far apart: pool the last LAST frames instead, with a warning")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd.add_option("--from-step", o.from_step,

@@ -11,7 +11,7 @@ namespace granvdw {
 namespace {
 
 // Peak positions of the phi_loc distribution (physics.md 5): random close
-// packing and perfect fcc/hcp. Only used to remark on disagreement.
+// packing and perfect fcc/hcp. Only used in remarks.
 constexpr double kRcpPhi = 0.64, kCrystalPhi = 0.7405;
 
 // A NaN value (a mean over an empty part) fails its criterion by a full
@@ -19,10 +19,6 @@ constexpr double kRcpPhi = 0.64, kCrystalPhi = 0.7405;
 Criterion at_least(const char* quantity, double value, const char* name, double threshold) {
   const double v = std::isnan(value) ? 0 : value;
   return {quantity, ">=", name, value, threshold, (v - threshold) / threshold};
-}
-Criterion below(const char* quantity, double value, const char* name, double threshold) {
-  const double v = std::isnan(value) ? threshold * 2 : value;
-  return {quantity, "<", name, value, threshold, (threshold - v) / threshold};
 }
 
 }  // namespace
@@ -59,28 +55,33 @@ void PhaseClassifier::compute(const Evidence& e) {
   remarks_.clear();
 
   const double x_threshold = std::max(t_.x_amplitude_min, t_.noise_factor * e.x_noise);
-  if (decide("cluster", true, {below("gas_fraction", e.gas_fraction, "gas_min", t_.gas_min)})) {
-    phase_ = Phase::cluster;
+  const bool packed = decide("packed", true,
+                             {at_least("dense_fraction", e.dense_fraction, "dense_min", t_.dense_min),
+                              at_least("z_dense", e.z_dense, "packed_z_min", t_.packed_z_min),
+                              at_least("phi_pmax", e.phi_pmax, "packed_phi_min", t_.packed_phi_min)});
+  if (packed) {
+    if (!decide("gas", true, {at_least("gas_phi", e.gas_phi, "gas_phi_min", t_.gas_phi_min)}))
+      phase_ = Phase::cluster;
+    else if (decide("crystal", true,
+                    {at_least("q6_sharpness", e.q6_sharpness, "q6_sharp_min", t_.q6_sharp_min),
+                     at_least("phi_pmax", e.phi_pmax, "crystal_phi_min", t_.crystal_phi_min),
+                     at_least("z12_fraction", e.z12_fraction, "z12_min", t_.z12_min)}))
+      phase_ = Phase::pc_gas;
+    else
+      phase_ = Phase::rcp_gas;
   } else if (decide("separated", true,
                     {at_least("x_amplitude", e.x_amplitude,
                               x_threshold > t_.x_amplitude_min ? "noise_factor x_noise" : "x_amplitude_min",
                               x_threshold),
                      at_least("dense_fraction", e.dense_fraction, "dense_min", t_.dense_min)})) {
-    if (!decide("packed", true, {at_least("phi_pmax", e.phi_pmax, "packed_phi_min", t_.packed_phi_min)}))
-      phase_ = Phase::liquid_gas;
-    else if (decide("crystalline", true,
-                    {at_least("crystalline_fraction", e.crystalline_fraction, "crystalline_min",
-                              t_.crystalline_min)}))
-      phase_ = Phase::pc_gas;
-    else
-      phase_ = Phase::rcp_gas;
+    phase_ = Phase::liquid_gas;
   } else if (decide("wave", true,
                     {at_least("wave_amplitude", e.wave_amplitude, "wave_amplitude_min", t_.wave_amplitude_min),
                      at_least("two_peak_frames", e.two_peak_frames, "wave_frames_min", t_.wave_frames_min)})) {
     phase_ = Phase::traveling_wave;
   } else if (decide("liquid", false,
-                    {at_least("z_mean", e.z_mean, "liquid_z_min", t_.liquid_z_min),
-                     at_least("dense_fraction", e.dense_fraction, "liquid_dense_min", t_.liquid_dense_min)})) {
+                    {at_least("gr_second_peak", e.shell.second_peak, "liquid_gr_peak_min", t_.liquid_gr_peak_min),
+                     at_least("z_gmin_width", e.shell.z_width, "liquid_z_width_min", t_.liquid_z_width_min)})) {
     phase_ = Phase::homogeneous_liquid;
   } else {
     phase_ = Phase::homogeneous_gas;
@@ -92,21 +93,32 @@ void PhaseClassifier::compute(const Evidence& e) {
       nearest_decision_ = i;
   margin_ = std::fabs(decisions_[nearest_decision_].robustness);
 
-  const double middle = 0.5 * (kRcpPhi + kCrystalPhi);
-  char buf[200];
-  if (phase_ == Phase::pc_gas && e.phi_pmax < middle) {
+  char buf[400];
+  const bool sharp = e.q6_sharpness >= t_.q6_sharp_min;
+  if (phase_ == Phase::rcp_gas && sharp) {
     std::snprintf(buf, sizeof buf,
-                  "most of the dense part is crystalline, but phi_pmax = %.3f still sits nearer random close "
-                  "packing (0.64) than a crystal (0.74)",
+                  "sharp q6 peaks in the dense part (hcp %.0f%%, fcc %.0f%%, sharpness %.2f), but phi_pmax = %.3f "
+                  "and %.0f%% at Z >= %d: crystal nuclei in a random close packed plug (thesis 5.1, near the "
+                  "RCP-G/PC-G boundary)",
+                  100 * e.q6_hcp.weight, 100 * e.q6_fcc.weight, e.q6_sharpness, e.phi_pmax, 100 * e.z12_fraction,
+                  t_.z_crystal);
+    remarks_.emplace_back(buf);
+  }
+  if (phase_ == Phase::pc_gas && e.phi_pmax < 0.5 * (kRcpPhi + kCrystalPhi) + 0.01) {
+    std::snprintf(buf, sizeof buf,
+                  "phi_pmax = %.3f is only just nearer a crystal (0.74) than random close packing (0.64)",
                   e.phi_pmax);
     remarks_.emplace_back(buf);
   }
-  if (phase_ == Phase::rcp_gas && e.phi_pmax >= middle) {
-    std::snprintf(buf, sizeof buf,
-                  "phi_pmax = %.3f is nearer a crystal (0.74) than random close packing (0.64), but only %.0f%% of "
-                  "the dense part is crystalline",
-                  e.phi_pmax, 100 * e.crystalline_fraction);
-    remarks_.emplace_back(buf);
+  if (packed) {
+    for (const auto& [axis, m] : {std::pair{"x", e.plug.x}, std::pair{"z", e.plug.z}}) {
+      if (!m.oscillates) continue;
+      std::snprintf(buf, sizeof buf,
+                    "the plug oscillates along %s: its centre swings %d times, amplitude %.2f d, over the %zu "
+                    "pooled frames; averages over them may show spurious effects (thesis 3.4.3, fig. 3.8)",
+                    axis, m.swings, m.amplitude, e.plug.frames);
+      remarks_.emplace_back(buf);
+    }
   }
 }
 

@@ -1,14 +1,17 @@
 #pragma once
-// The phase label of a run from its evidence (physics.md section 6; every
-// criterion and its reason in docs/phases.md). A short decision tree:
+// The phase label of a run from its evidence (physics.md section 6, thesis
+// chapter 4; every criterion, its reason and its thesis source in
+// docs/phases.md). A short decision tree:
 //
-//   cluster?    gas_fraction < gas_min
+//   packed?     dense_fraction >= dense_min and z_dense >= packed_z_min
+//               and phi_pmax >= packed_phi_min          (a plug or cluster; Z >= 6)
+//     gas?        gas_phi >= gas_phi_min                 (the q6 = 0 / N_b = 0 peak; no: cluster)
+//     crystal?    q6_sharpness >= q6_sharp_min and phi_pmax >= crystal_phi_min
+//                 and z12_fraction >= z12_min: PC-G, else RCP-G
 //   separated?  x_amplitude >= max(x_amplitude_min, noise_factor x_noise)
-//               and dense_fraction >= dense_min
-//     packed?       phi_pmax >= packed_phi_min          (no: L-G)
-//     crystalline?  crystalline_fraction >= crystalline_min: PC-G, else RCP-G
+//               and dense_fraction >= dense_min: L-G
 //   wave?       wave_amplitude >= wave_amplitude_min and two_peak_frames >= wave_frames_min
-//   liquid?     z_mean >= liquid_z_min  or  dense_fraction >= liquid_dense_min
+//   liquid?     gr_second_peak >= liquid_gr_peak_min  or  z_gmin_width >= liquid_z_width_min
 //               homogeneous-liquid, else homogeneous-gas
 //
 // L-G is the liquid-gas coexistence of the non-cohesive system (thesis 3.2),
@@ -63,8 +66,9 @@ class PhaseClassifier {
   const Criterion& nearest() const;
   // The decisions taken on the way to the label, in order.
   const std::vector<Decision>& decisions() const { return decisions_; }
-  // Where two readings of the evidence disagree (e.g. a PC-G whose phi_pmax
-  // still sits at random close packing).
+  // Where two readings of the evidence disagree (sharp q6 peaks in a plug
+  // whose phi_pmax still sits at random close packing), and a plug that
+  // oscillates over the pooled frames (thesis 3.4.3).
   const std::vector<std::string>& remarks() const { return remarks_; }
 
  private:

@@ -18,19 +18,22 @@ namespace granvdw {
 namespace {
 
 const std::vector<std::string> kColumns = {
-    "path", "A_d", "phi", "eps", "H", "g", "seed", "protocol", "N",
-    "label", "margin", "nearest", "metastable", "steady", "steady_step", "frames", "first_step", "last_step",
-    "gas_fraction", "dense_fraction", "phi_pmax", "crystalline_fraction", "fcc_fraction", "hcp_fraction",
-    "z_gas", "z_dense", "z_mean", "x_amplitude", "x_mode", "largest_aggregate", "largest_solid_cluster",
-    "wave_amplitude", "two_peak_frames", "warnings"};
+    "path", "A_d", "phi", "eps", "H", "g", "seed", "protocol", "start_A_d", "N",
+    "label", "margin", "nearest", "metastable", "swap_test", "steady", "steady_step", "frames", "first_step",
+    "last_step", "isolated_fraction", "gas_phi", "gas_fraction", "dense_fraction", "phi_pmax", "phi_pmax_all",
+    "q6_hcp_weight", "q6_hcp_sharpness", "q6_fcc_weight", "q6_fcc_sharpness", "q6_sharpness",
+    "crystalline_fraction", "fcc_fraction", "hcp_fraction", "z_gas", "z_dense", "z_mean", "z12_fraction",
+    "r_gmin", "z_gmin_mean", "z_gmin_width", "gr_second_peak", "x_amplitude", "x_mode", "largest_aggregate",
+    "solid_clusters", "largest_solid_cluster", "xi12_clusters", "largest_xi12_cluster", "plug_x_amplitude",
+    "plug_z_amplitude", "plug_oscillates", "wave_amplitude", "two_peak_frames", "warnings"};
 
 // What the Markdown table shows, with its heading.
 const std::vector<std::pair<const char*, const char*>> kMarkdown = {
     {"A_d", "A/d"}, {"phi", "phi"}, {"eps", "eps"}, {"H", "H (J)"}, {"g", "g"}, {"seed", "seed"},
     {"protocol", "protocol"}, {"label", "label"}, {"margin", "margin"}, {"metastable", "metastable"},
-    {"steady", "steady"}, {"gas_fraction", "gas"}, {"phi_pmax", "phi_pmax"},
-    {"crystalline_fraction", "crystalline"}, {"fcc_fraction", "fcc"}, {"z_gas", "Z gas"},
-    {"z_dense", "Z dense"}, {"x_amplitude", "x amp"}, {"largest_solid_cluster", "largest solid"}};
+    {"swap_test", "swap test"}, {"steady", "steady"}, {"gas_phi", "phi gas"}, {"phi_pmax", "phi_pmax"},
+    {"phi_pmax_all", "phi_pmax all"}, {"q6_sharpness", "q6 sharp"}, {"z_dense", "Z dense"},
+    {"z_gmin_mean", "Z g(r) min"}, {"largest_xi12_cluster", "largest xi12"}, {"plug_oscillates", "oscillates"}};
 
 // Empty for NaN: a missing number.
 std::string number(double v) {
@@ -97,8 +100,8 @@ std::vector<double> sort_key(const PhaseTable::Row& r) {
 
 std::string markdown_cell(const std::string& name, const std::string& value) {
   const double v = parse(value);
-  if (name == "label" || name == "protocol" || name == "metastable" || name == "steady" || name == "seed" ||
-      std::isnan(v))
+  if (name == "label" || name == "protocol" || name == "metastable" || name == "swap_test" || name == "steady" ||
+      name == "seed" || name == "plug_oscillates" || std::isnan(v))
     return value;
   char buf[32];
   std::snprintf(buf, sizeof buf, name == "H" ? "%.2g" : "%.3g", v);
@@ -115,7 +118,7 @@ std::size_t PhaseTable::column(const std::string& name) {
   return static_cast<std::size_t>(it - kColumns.begin());
 }
 
-void PhaseTable::add(const RunClassifier& run, const std::string& protocol) {
+void PhaseTable::add(const RunClassifier& run, const std::string& protocol, double start_amplitude) {
   Row r(kColumns.size());
   const auto set = [&](const char* name, std::string value) { r[column(name)] = std::move(value); };
   const RunParameters& p = run.parameters();
@@ -130,6 +133,7 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol) {
   set("g", number(p.gravity));
   set("seed", p.seed >= 0 ? integer(p.seed) : "");
   set("protocol", protocol.empty() ? p.init_mode : protocol);
+  set("start_A_d", number(start_amplitude));
   set("N", integer(static_cast<std::int64_t>(e.particles)));
   set("label", to_string(c.phase()));
   set("margin", number(c.margin()));
@@ -140,19 +144,41 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol) {
   set("frames", integer(static_cast<std::int64_t>(run.frame_steps().size())));
   set("first_step", integer(run.frame_steps().front()));
   set("last_step", integer(run.frame_steps().back()));
+  set("isolated_fraction", number(e.isolated_fraction));
+  set("gas_phi", number(e.gas_phi));
   set("gas_fraction", number(e.gas_fraction));
   set("dense_fraction", number(e.dense_fraction));
   set("phi_pmax", number(e.phi_pmax));
+  set("phi_pmax_all", number(e.phi_pmax_all));
+  set("q6_hcp_weight", number(e.q6_hcp.weight));
+  set("q6_hcp_sharpness", number(e.q6_hcp.sharpness));
+  set("q6_fcc_weight", number(e.q6_fcc.weight));
+  set("q6_fcc_sharpness", number(e.q6_fcc.sharpness));
+  set("q6_sharpness", number(e.q6_sharpness));
   set("crystalline_fraction", number(e.crystalline_fraction));
   set("fcc_fraction", number(e.fcc_fraction));
   set("hcp_fraction", number(e.hcp_fraction));
   set("z_gas", number(e.z_gas));
   set("z_dense", number(e.z_dense));
   set("z_mean", number(e.z_mean));
+  set("z12_fraction", number(e.z12_fraction));
+  set("r_gmin", number(e.shell.r_min));
+  set("z_gmin_mean", number(e.shell.z_mean));
+  set("z_gmin_width", number(e.shell.z_width));
+  set("gr_second_peak", number(e.shell.second_peak));
   set("x_amplitude", number(e.x_amplitude));
   set("x_mode", integer(e.x_mode));
   set("largest_aggregate", number(e.largest_aggregate));
+  set("solid_clusters", number(e.solid_clusters));
   set("largest_solid_cluster", number(e.largest_solid_cluster));
+  set("xi12_clusters", number(e.xi12_clusters));
+  set("largest_xi12_cluster", number(e.largest_xi12_cluster));
+  set("plug_x_amplitude", number(e.plug.x.amplitude));
+  set("plug_z_amplitude", number(e.plug.z.amplitude));
+  set("plug_oscillates", e.plug.x.oscillates && e.plug.z.oscillates ? "x,z"
+                         : e.plug.x.oscillates                     ? "x"
+                         : e.plug.z.oscillates                     ? "z"
+                                                                   : "no");
   set("wave_amplitude", number(e.wave_amplitude));
   set("two_peak_frames", number(e.two_peak_frames));
   std::string w;
@@ -191,23 +217,40 @@ void PhaseTable::finish() {
     const auto ka = sort_key(a), kb = sort_key(b);
     return ka != kb ? ka < kb : a[proto] < b[proto];
   });
-  const std::size_t label = column("label"), meta = column("metastable");
-  const auto point = [&](const Row& r) {
-    std::vector<std::string> k;
-    for (const char* c : {"A_d", "phi", "eps", "H", "g", "seed"}) k.push_back(r[column(c)]);
+  const std::size_t label = column("label"), meta = column("metastable"), swap = column("swap_test");
+  const auto key = [&](const Row& r, const std::string& amplitude) {
+    std::vector<std::string> k{amplitude};
+    for (const char* c : {"phi", "eps", "H", "g", "seed"}) k.push_back(r[column(c)]);
     return k;
   };
-  std::map<std::vector<std::string>, std::pair<std::set<std::string>, std::set<std::string>>> groups;
-  for (const Row& r : rows_)
-    if (r[label] != "failed") {
-      auto& [protocols, labels] = groups[point(r)];
-      protocols.insert(r[proto]);
-      labels.insert(r[label]);
-    }
+  const auto point = [&](const Row& r) { return key(r, r[column("A_d")]); };
+  // Metastability compares a random start with a start from a homogeneous
+  // state (anneal) only; the swap test is evidence of its own.
+  std::map<std::vector<std::string>, std::set<std::string>> random_labels, anneal_labels;
+  for (const Row& r : rows_) {
+    if (r[label] == "failed" || r[label].empty()) continue;
+    if (r[proto] == "random") random_labels[point(r)].insert(r[label]);
+    if (r[proto] == "anneal") anneal_labels[point(r)].insert(r[label]);
+  }
+  const auto only = [](const std::map<std::vector<std::string>, std::set<std::string>>& m,
+                       const std::vector<std::string>& k) -> std::string {
+    const auto it = m.find(k);
+    return it != m.end() && it->second.size() == 1 ? *it->second.begin() : std::string();
+  };
   for (Row& r : rows_) {
-    const auto it = groups.find(point(r));
-    if (it == groups.end() || it->second.first.size() < 2) continue;
-    r[meta] = it->second.second.size() > 1 ? "yes" : "no";
+    r[meta].clear();
+    r[swap].clear();
+    if (r[label] == "failed" || r[label].empty()) continue;
+    const auto k = point(r);
+    if ((r[proto] == "random" || r[proto] == "anneal") && random_labels.count(k) && anneal_labels.count(k)) {
+      std::set<std::string> all = random_labels[k];
+      all.insert(anneal_labels[k].begin(), anneal_labels[k].end());
+      r[meta] = all.size() > 1 ? "yes" : "no";
+    }
+    if (r[proto] != "swap" || r[column("start_A_d")].empty()) continue;
+    const std::string here = only(random_labels, k), there = only(random_labels, key(r, r[column("start_A_d")]));
+    if (here.empty() || there.empty() || here == there) continue;
+    r[swap] = r[label] == there ? "keeps-start" : r[label] == here ? "follows-A" : "neither";
   }
 }
 
@@ -255,7 +298,12 @@ std::vector<PhaseTable::Boundary> PhaseTable::rcp_pc_boundary() const {
   std::map<Key, std::pair<std::vector<double>, std::vector<double>>> groups;  // RCP-G, PC-G amplitudes
   for (const Row& r : rows_) {
     const std::string& l = r[column("label")];
-    if ((l != "RCP-G" && l != "PC-G") || r[column("metastable")] == "yes") continue;
+    // Only starts without a structure of their own: a swap, crystal or other
+    // file start carries the state of another run.
+    const std::string& proto = r[column("protocol")];
+    if ((l != "RCP-G" && l != "PC-G") || r[column("metastable")] == "yes" ||
+        !(proto == "random" || proto == "anneal" || proto.empty()))
+      continue;
     const Key k{parse(r[column("eps")]), parse(r[column("phi")]), parse(r[column("H")]), parse(r[column("g")])};
     const double a = parse(r[column("A_d")]);
     if (std::isnan(a) || std::isnan(std::get<0>(k))) continue;

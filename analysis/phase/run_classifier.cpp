@@ -9,6 +9,7 @@
 #include "granvdw/error.hpp"
 #include "granvdw/h5md_reader.hpp"
 #include "granvdw/params.hpp"
+#include "phase/frame_spacing.hpp"
 #include "phase/steady_state.hpp"
 
 namespace granvdw {
@@ -86,6 +87,7 @@ RunParameters parameters_of(const Config& c) {
 RunClassifier::RunClassifier(ClassifyOptions options)
     : options_(std::move(options)), evidence_(options_.thresholds), classifier_(options_.thresholds) {
   if (options_.last == 0) fail("classify", "--last must be at least 1");
+  if (options_.spacing < 0) fail("classify", "--spacing must not be negative");
 }
 
 void RunClassifier::compute(const std::string& path) {
@@ -116,33 +118,47 @@ void RunClassifier::compute(const std::string& path) {
   steadiness_ = test_steadiness(reader, config);
   for (const std::string& s : steadiness_.drifting) warnings_.push_back("not steady: " + s);
 
-  // The frames to pool: the last `last` at or after the steady start.
+  // The frames to pool: independent frames at or after the steady start.
   const std::size_t nf = reader.n_frames();
   const std::int64_t start = options_.from_step ? *options_.from_step
                              : steadiness_.checked ? steadiness_.start_step
                                                    : reader.step(0);
+  std::vector<std::int64_t> steps(nf);
+  for (std::size_t i = 0; i < nf; ++i) steps[i] = reader.step(i);
   std::size_t first = nf;
-  while (first > 0 && reader.step(first - 1) >= start) --first;
-  char buf[240];
+  while (first > 0 && steps[first - 1] >= start) --first;
+  char buf[320];
   if (first == nf) {
     std::snprintf(buf, sizeof buf, "no frame at or after step %lld; classified from the last frames",
                   static_cast<long long>(start));
     warnings_.emplace_back(buf);
     first = 0;
   }
-  const std::size_t begin = std::max(first, nf > options_.last ? nf - options_.last : 0);
-  if (nf - begin < options_.last && first > 0) {
-    std::snprintf(buf, sizeof buf, "only %zu frames at or after step %lld (asked for %zu)", nf - begin,
-                  static_cast<long long>(start), options_.last);
+  std::vector<std::size_t> chosen = spaced_frames(steps, first, options_.spacing, options_.last);
+  if (chosen.size() < std::min(options_.min_frames, options_.last)) {
+    const std::size_t begin = std::max(first, nf > options_.last ? nf - options_.last : 0);
+    std::snprintf(buf, sizeof buf,
+                  "only %zu frame(s) of the steady part (steps %lld to %lld) lie %lld or more steps apart "
+                  "(--spacing, the plug's correlation time); pooled the last %zu frames instead, which are not "
+                  "independent",
+                  chosen.size(), static_cast<long long>(steps[first]), static_cast<long long>(steps[nf - 1]),
+                  static_cast<long long>(options_.spacing), nf - begin);
+    warnings_.emplace_back(buf);
+    chosen.clear();
+    for (std::size_t i = begin; i < nf; ++i) chosen.push_back(i);
+  } else if (chosen.size() < options_.last && first > 0) {
+    std::snprintf(buf, sizeof buf, "only %zu frames at or after step %lld are %lld or more steps apart (asked for %zu)",
+                  chosen.size(), static_cast<long long>(start), static_cast<long long>(options_.spacing),
+                  options_.last);
     warnings_.emplace_back(buf);
   }
   if (!steadiness_.checked && !options_.from_step)
-    warnings_.emplace_back("no energy series: steady state not checked; classified from the last " +
-                           std::to_string(nf - begin) + " frames");
+    warnings_.emplace_back("no energy series: steady state not checked; classified from " +
+                           std::to_string(chosen.size()) + " frames at the end");
 
   FrameAnalysis analysis(options_.analysis);
   evidence_.reset();
-  for (std::size_t i = begin; i < nf; ++i) {
+  for (std::size_t i : chosen) {
     const Frame f = load_frame(reader, i, *d);
     analysis.compute(f);
     evidence_.accumulate(f, analysis);

@@ -1,7 +1,7 @@
 #pragma once
 // The phase of one run (an H5MD file): read its parameters, find where its
-// energy series became steady, analyse the last steady frames, pool their
-// evidence and classify it. Files of other programs (no /parameters/config,
+// energy series became steady, pick independent frames of the steady part,
+// pool their evidence and classify it. Files of other programs (no /parameters/config,
 // no energy series) are classified from the frames selected, with a warning.
 //
 // Steady state: kinetic and potential (elastic + vdW + gravity) energy are
@@ -36,8 +36,17 @@ struct RunParameters {
   std::string init_mode, vdw_model;
 };
 
+// Frames pooled (thesis 4.2.1, "20 independent, steady-state snapshots"):
+// up to `last` frames of the steady part, each at least `spacing` steps
+// after the one before (frame_spacing.hpp), ending with the last frame. The
+// spacing stands for the plug's correlation time. When fewer than
+// `min_frames` frames are that far apart, the last `last` frames of the
+// steady part are pooled instead, with a warning that they are not
+// independent.
 struct ClassifyOptions {
-  std::size_t last = 20;                  // frames to pool
+  std::size_t last = 20;                  // frames to pool, at most
+  std::int64_t spacing = 1000000;         // steps between pooled frames, at least
+  std::size_t min_frames = 3;             // fewer independent frames: fall back, warn
   std::optional<std::int64_t> from_step;  // overrides the detected steady start
   std::optional<double> diameter;         // for files that do not store it (m)
   PhaseThresholds thresholds;

@@ -55,11 +55,16 @@ Result classify(const std::vector<Frame>& frames, const PhaseThresholds& t = {})
   const Evidence e = evidence.evidence();
   c.compute(e);
   std::printf(
-      "  %s margin %.3f (%s): gas %.3f dense %.3f phi_pmax %.3f xtal %.3f fcc %.3f Z gas %.2f dense %.2f mean %.2f "
-      "aggregate %.3f solid cluster %.0f x amp %.3f (k=%d, noise %.3f) wave %.3f two-peak frames %.2f\n",
-      to_string(c.phase()), c.margin(), c.nearest().quantity.c_str(), e.gas_fraction, e.dense_fraction, e.phi_pmax,
-      e.crystalline_fraction, e.fcc_fraction, e.z_gas, e.z_dense, e.z_mean, e.largest_aggregate,
-      e.largest_solid_cluster, e.x_amplitude, e.x_mode, e.x_noise, e.wave_amplitude, e.two_peak_frames);
+      "  %s margin %.3f (%s): isolated %.3f gas_phi %.4f dense %.3f phi_pmax %.3f (all %.3f) q6 hcp %.3f/%.2f "
+      "fcc %.3f/%.2f Z dense %.2f z12 %.3f xtal %.3f | g(r) min %.2f d: Z %.2f width %.2f, 2nd peak %.3f | "
+      "clusters %.1f largest %.0f xi12 %.1f largest %.0f | x amp %.3f (noise %.3f) wave %.3f two-peak %.2f | "
+      "plug x %.2f (%d) z %.2f (%d)\n",
+      to_string(c.phase()), c.margin(), c.nearest().quantity.c_str(), e.isolated_fraction, e.gas_phi,
+      e.dense_fraction, e.phi_pmax, e.phi_pmax_all, e.q6_hcp.weight, e.q6_hcp.sharpness, e.q6_fcc.weight,
+      e.q6_fcc.sharpness, e.z_dense, e.z12_fraction, e.crystalline_fraction, e.shell.r_min, e.shell.z_mean,
+      e.shell.z_width, e.shell.second_peak, e.solid_clusters, e.largest_solid_cluster, e.xi12_clusters,
+      e.largest_xi12_cluster, e.x_amplitude, e.x_noise, e.wave_amplitude, e.two_peak_frames, e.plug.x.amplitude,
+      e.plug.x.swings, e.plug.z.amplitude, e.plug.z.swings);
   return {e, c.phase(), c.margin(), c.nearest().quantity};
 }
 
@@ -89,11 +94,21 @@ Frame rcp_plus_gas(std::uint64_t seed) {
   return f;
 }
 
+// Margins: the PC-G decision asks phi_pmax >= 0.69, so a perfect crystal's
+// 0.74 stands 7% above it (the whole step from random close packing to a
+// crystal is 15%); the packings' 0.66 stand 14% above packed_phi_min 0.58.
 TEST(PhaseSynthetic, FccPlugPlusGasIsPcG) {
   const Frame f = crystal_plus_gas(true, 1);
   const Result r = classify({f, crystal_plus_gas(true, 2)});
   EXPECT_EQ(r.phase, Phase::pc_gas);
-  EXPECT_GT(r.margin, 0.1);
+  EXPECT_GT(r.margin, 0.05);
+  EXPECT_GT(r.evidence.q6_fcc.weight, 0.9);  // the sharp fcc peak at 0.575
+  EXPECT_GT(r.evidence.q6_fcc.sharpness, 0.9);
+  EXPECT_LT(r.evidence.q6_hcp.weight, 0.05);
+  EXPECT_GT(r.evidence.z12_fraction, 0.5);
+  // The gas is the particles placed beside the plug: no neighbour each.
+  EXPECT_DOUBLE_EQ(r.evidence.isolated_fraction, (f.size() - 1400.0) / f.size());
+  EXPECT_NEAR(r.evidence.gas_phi, 0.03, 0.005);
   EXPECT_NEAR(r.evidence.phi_pmax, 0.7405, 0.01);
   EXPECT_GT(r.evidence.fcc_fraction, 0.9);
   // The gas is exactly the particles placed beside the plug; the plug is
@@ -105,8 +120,14 @@ TEST(PhaseSynthetic, FccPlugPlusGasIsPcG) {
 TEST(PhaseSynthetic, HcpPlugPlusGasIsPcG) {
   const Result r = classify({crystal_plus_gas(false, 1), crystal_plus_gas(false, 2)});
   EXPECT_EQ(r.phase, Phase::pc_gas);
-  EXPECT_GT(r.margin, 0.1);
+  EXPECT_GT(r.margin, 0.05);
   EXPECT_GT(r.evidence.hcp_fraction, 0.7);
+  EXPECT_GT(r.evidence.q6_hcp.weight, 0.6);  // the sharp hcp peak at 0.485
+  EXPECT_GT(r.evidence.q6_hcp.sharpness, 0.9);
+  // Z to the first minimum of g(r): the empty gap after the contact shell
+  // puts it at ~1.05 d, so the crystal's 12 neighbours are all there is.
+  EXPECT_LT(r.evidence.shell.r_min, 1.1);
+  EXPECT_GT(r.evidence.shell.second_peak, 1);
 }
 
 TEST(PhaseSynthetic, RandomClosePackedPlugPlusGasIsRcpG) {
@@ -116,12 +137,17 @@ TEST(PhaseSynthetic, RandomClosePackedPlugPlusGasIsRcpG) {
   EXPECT_NEAR(r.evidence.phi_pmax, 0.66, 0.03);
   EXPECT_LT(r.evidence.crystalline_fraction, 0.15);
   EXPECT_GT(r.evidence.z_dense, 6.5);  // thesis: Z peak 7-9
+  EXPECT_LT(r.evidence.q6_sharpness, 0.3);  // a broad q6 distribution
+  EXPECT_LT(r.evidence.z12_fraction, 0.05);
+  // Z to the first minimum of g(r) counts beyond the contacts.
+  EXPECT_GT(r.evidence.shell.r_min, 1.15);
+  EXPECT_GT(r.evidence.shell.z_dense, r.evidence.z_dense + 1);
 }
 
 TEST(PhaseSynthetic, SpanningAggregateIsCluster) {
   const Result r = classify({jammed_box(20, 10, 9, 0, 0, 5, 0.65, 3)});
   EXPECT_EQ(r.phase, Phase::cluster);
-  EXPECT_GT(r.margin, 0.5);
+  EXPECT_GT(r.margin, 0.1);
   EXPECT_GT(r.evidence.largest_aggregate, 0.99);
   EXPECT_NEAR(r.evidence.phi_pmax, 0.66, 0.03);  // random close packing inside
 }
@@ -132,8 +158,9 @@ TEST(PhaseSynthetic, SpanningAggregateIsCluster) {
 TEST(PhaseSynthetic, LoneAggregateInTheReducedBoxIsCluster) {
   const Result r = classify({jammed_box(40, 10, 18.5, 12, 24, 6, 0.65, 5)});
   EXPECT_EQ(r.phase, Phase::cluster);
-  EXPECT_GT(r.margin, 0.5);
+  EXPECT_GT(r.margin, 0.1);
   EXPECT_EQ(r.evidence.gas_fraction, 0);
+  EXPECT_EQ(r.evidence.gas_phi, 0);
 }
 
 TEST(PhaseSynthetic, UniformGasIsHomogeneousGas) {
@@ -194,70 +221,6 @@ TEST(PhaseSynthetic, StandingPeaksAreNoWave) {
   EXPECT_NE(r.phase, Phase::traveling_wave);
   EXPECT_DOUBLE_EQ(r.evidence.two_peak_frames, 1.0);
   EXPECT_LT(r.evidence.wave_amplitude, 0.05);
-}
-
-// The decision arithmetic on handmade evidence (phase_classifier.hpp).
-Evidence plug(double crystalline, double phi_pmax) {
-  Evidence e;
-  e.frames = 1;
-  e.particles = 10000;
-  e.gas_fraction = 0.1;
-  e.dense_fraction = 0.8;
-  e.phi_pmax = phi_pmax;
-  e.crystalline_fraction = crystalline;
-  e.x_amplitude = 0.6;
-  e.x_noise = 0.01;
-  return e;
-}
-
-TEST(PhaseDecisions, MarginIsTheSmallestRelativeDistance) {
-  PhaseClassifier c;
-  c.compute(plug(0.4, 0.64));
-  EXPECT_EQ(c.phase(), Phase::rcp_gas);
-  // cluster? gas (0.03 - 0.1)/0.03 fails; separated? min(2, 7) = 2;
-  // packed? (0.64 - 0.58)/0.58; crystalline? (0.4 - 0.5)/0.5 = -0.2.
-  ASSERT_EQ(c.decisions().size(), 4u);
-  EXPECT_DOUBLE_EQ(c.decisions()[0].robustness, (0.03 - 0.1) / 0.03);
-  EXPECT_DOUBLE_EQ(c.decisions()[1].robustness, 2);
-  EXPECT_DOUBLE_EQ(c.decisions()[3].robustness, -0.2);
-  EXPECT_DOUBLE_EQ(c.margin(), (0.64 - 0.58) / 0.58);
-  EXPECT_EQ(c.nearest().quantity, "phi_pmax");
-  EXPECT_TRUE(c.remarks().empty());
-
-  c.compute(plug(0.52, 0.70));
-  EXPECT_EQ(c.phase(), Phase::pc_gas);
-  EXPECT_DOUBLE_EQ(c.margin(), (0.52 - 0.5) / 0.5);
-  EXPECT_EQ(c.nearest().quantity, "crystalline_fraction");
-}
-
-TEST(PhaseDecisions, NoiseRaisesTheSeparationThreshold) {
-  Evidence e = plug(0.9, 0.74);
-  e.x_noise = 0.2;  // 4 x 0.2 = 0.8 > 0.6: the modulation is within noise
-  PhaseClassifier c;
-  c.compute(e);
-  EXPECT_EQ(c.phase(), Phase::homogeneous_liquid);  // dense part 0.8 >= 0.5
-  EXPECT_EQ(c.decisions()[1].criteria[0].threshold_name, "noise_factor x_noise");
-  EXPECT_DOUBLE_EQ(c.decisions()[1].robustness, (0.6 - 0.8) / 0.8);
-}
-
-TEST(PhaseDecisions, DisagreeingPhiPmaxIsRemarked) {
-  PhaseClassifier c;
-  c.compute(plug(0.8, 0.66));
-  EXPECT_EQ(c.phase(), Phase::pc_gas);
-  ASSERT_EQ(c.remarks().size(), 1u);
-  EXPECT_NE(c.remarks()[0].find("0.660"), std::string::npos);
-}
-
-TEST(PhaseDecisions, ThresholdsMoveTheLabel) {
-  PhaseThresholds t;
-  t.crystalline_min = 0.3;
-  PhaseClassifier c(t);
-  c.compute(plug(0.4, 0.70));
-  EXPECT_EQ(c.phase(), Phase::pc_gas);
-  t.packed_phi_min = 0.75;
-  PhaseClassifier strict(t);
-  strict.compute(plug(0.4, 0.70));
-  EXPECT_EQ(strict.phase(), Phase::liquid_gas);
 }
 
 }  // namespace

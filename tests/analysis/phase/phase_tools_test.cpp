@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,39 +41,41 @@ std::string read_file(const std::string& path) {
 
 TEST(PhaseThresholds, FileAndFlagsOverrideDefaults) {
   const std::string path = temp_path("thresholds.toml");
-  write_file(path, "crystalline_min = 0.4\naggregate_min = 12\n");
+  write_file(path, "crystal_phi_min = 0.7\naggregate_min = 12\n");
   PhaseThresholds t = load_thresholds(path);
-  EXPECT_EQ(t.crystalline_min, 0.4);
+  EXPECT_EQ(t.crystal_phi_min, 0.7);
   EXPECT_EQ(t.aggregate_min, 12);
-  EXPECT_EQ(t.gas_min, PhaseThresholds{}.gas_min);
-  apply_thresholds(t, {"gas_min=0.05", "x_amplitude_min=1e-1"});
-  EXPECT_EQ(t.gas_min, 0.05);
+  EXPECT_EQ(t.gas_phi_min, PhaseThresholds{}.gas_phi_min);
+  apply_thresholds(t, {"gas_phi_min=0.002", "x_amplitude_min=1e-1"});
+  EXPECT_EQ(t.gas_phi_min, 0.002);
   EXPECT_EQ(t.x_amplitude_min, 0.1);
   // The record of all of them reads back as the same thresholds.
   write_file(path, to_toml(t));
   const PhaseThresholds back = load_thresholds(path);
   EXPECT_EQ(to_toml(back), to_toml(t));
   const auto values = threshold_values(t);
-  ASSERT_EQ(values.size(), 15u);
-  EXPECT_EQ(values[5].first, "gas_min");
-  EXPECT_EQ(values[5].second, 0.05);
+  ASSERT_EQ(values.size(), 26u);
+  EXPECT_EQ(values[0].first, "phi_dense");
+  const auto gas = std::find_if(values.begin(), values.end(), [](const auto& v) { return v.first == "gas_phi_min"; });
+  ASSERT_NE(gas, values.end());
+  EXPECT_EQ(gas->second, 0.002);
   std::filesystem::remove(path);
 }
 
 TEST(PhaseThresholds, BadInputIsAnError) {
   const std::string path = temp_path("bad.toml");
-  write_file(path, "gas_mni = 0.1\n");
+  write_file(path, "gas_phi_mni = 0.1\n");
   EXPECT_THROW(load_thresholds(path), Error);
-  write_file(path, "gas_min = -0.1\n");
+  write_file(path, "gas_phi_min = -0.1\n");
   EXPECT_THROW(load_thresholds(path), Error);
-  write_file(path, "gas_min = \"low\"\n");
+  write_file(path, "gas_phi_min = \"low\"\n");
   EXPECT_THROW(load_thresholds(path), Error);
   write_file(path, "aggregate_min = 2.5\n");
   EXPECT_THROW(load_thresholds(path), Error);
   std::filesystem::remove(path);
   PhaseThresholds t;
-  EXPECT_THROW(apply_thresholds(t, {"gas_min"}), Error);
-  EXPECT_THROW(apply_thresholds(t, {"gas_min=0.1x"}), Error);
+  EXPECT_THROW(apply_thresholds(t, {"gas_phi_min"}), Error);
+  EXPECT_THROW(apply_thresholds(t, {"gas_phi_min=0.1x"}), Error);
   EXPECT_THROW(apply_thresholds(t, {"no_such=1"}), Error);
 }
 
@@ -202,6 +205,39 @@ TEST(PhaseTable, MarksMetastablePointsAndFindsTheBoundary) {
   EXPECT_NE(text.find("| 0.4 | 0.16 | 0.9 | 8e-20 | 0 | 1 | anneal | PC-G |"), std::string::npos);
   EXPECT_NE(text.find("fit: none"), std::string::npos);
   for (const auto& p : {in, out, md}) std::filesystem::remove(p);
+}
+
+// The swap test (thesis 5.3.1) beside random and anneal runs: PC-G at
+// A = 0.5 lowered to 0.35 stays PC-G, RCP-G at 0.35 raised to 0.5
+// crystallises; a random start from a crystal ("crystal") is no anneal.
+const char* kSwapRows =
+    "A_d,phi,eps,H,g,seed,protocol,start_A_d,label\n"
+    "0.35,0.16,0.9,8e-20,0,1,random,,RCP-G\n"
+    "0.35,0.16,0.9,8e-20,0,1,swap,0.5,PC-G\n"
+    "0.35,0.16,0.9,8e-20,0,1,crystal,,PC-G\n"
+    "0.5,0.16,0.9,8e-20,0,1,random,,PC-G\n"
+    "0.5,0.16,0.9,8e-20,0,1,swap,0.35,PC-G\n"
+    "0.5,0.16,0.9,8e-20,0,1,anneal,0.6,PC-G\n";
+
+TEST(PhaseTable, SwapIsItsOwnEvidenceNotMetastability) {
+  const std::string in = temp_path("swap.csv");
+  write_file(in, kSwapRows);
+  PhaseTable t;
+  t.read_csv(in);
+  t.finish();
+  std::map<std::string, std::pair<std::string, std::string>> r;  // metastable, swap_test
+  for (std::size_t i = 0; i < t.size(); ++i)
+    r[t.get(i, "A_d") + " " + t.get(i, "protocol")] = {t.get(i, "metastable"), t.get(i, "swap_test")};
+  EXPECT_EQ(r["0.35 random"], std::make_pair(std::string(), std::string()));  // no anneal run to compare
+  EXPECT_EQ(r["0.35 swap"], std::make_pair(std::string(), std::string("keeps-start")));  // irreversible
+  EXPECT_EQ(r["0.35 crystal"].first, "");
+  EXPECT_EQ(r["0.5 swap"].second, "follows-A");  // the RCP plug crystallised
+  EXPECT_EQ(r["0.5 random"].first, "no");          // random and anneal agree
+  // The random runs still bracket the boundary: 0.35 RCP-G, 0.5 PC-G.
+  const auto b = t.rcp_pc_boundary();
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_DOUBLE_EQ(b[0].point.amplitude, 0.425);
+  std::filesystem::remove(in);
 }
 
 TEST(PhaseTable, RejectsUnknownColumnsAndRaggedRows) {

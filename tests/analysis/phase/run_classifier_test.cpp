@@ -103,7 +103,8 @@ TEST_F(RealRun, CrystalPlugStaysPcG) {
   RunClassifier run(o);
   run.compute(run_);
   EXPECT_EQ(run.classifier().phase(), Phase::pc_gas);
-  EXPECT_GT(run.classifier().margin(), 0.1);
+  // phi_pmax 0.745 against crystal_phi_min 0.69 (phase_classifier_test).
+  EXPECT_GT(run.classifier().margin(), 0.05);
   const Evidence e = run.evidence().evidence();
   EXPECT_GT(e.fcc_fraction, 0.8);
   EXPECT_NEAR(e.phi_pmax, 0.74, 0.02);
@@ -112,25 +113,49 @@ TEST_F(RealRun, CrystalPlugStaysPcG) {
   EXPECT_DOUBLE_EQ(run.parameters().restitution, 0.9);
   EXPECT_EQ(run.parameters().init_mode, "file");
   EXPECT_EQ(run.parameters().particles, 1500);
-  // The last 4 of the 9 frames (steps 0 ... 4000).
+  // No two frames of 4000 steps are 1e6 steps apart: the last 4 of the 9
+  // frames (steps 0 ... 4000) instead, with a warning.
   EXPECT_EQ(run.frame_steps(), (std::vector<std::int64_t>{2500, 3000, 3500, 4000}));
   EXPECT_TRUE(run.steadiness().checked);
+  const auto& w = run.warnings();
+  EXPECT_TRUE(std::any_of(w.begin(), w.end(), [](const std::string& s) {
+    return s.find("which are not independent") != std::string::npos;
+  }));
+}
+
+TEST_F(RealRun, FramesAreSpacedWhenTheyCanBe) {
+  ClassifyOptions o;
+  o.last = 4;
+  o.spacing = 1000;
+  o.from_step = 0;
+  RunClassifier run(o);
+  run.compute(run_);
+  EXPECT_EQ(run.frame_steps(), (std::vector<std::int64_t>{1000, 2000, 3000, 4000}));
+  o.spacing = 1500;  // 4000, 2500, 1000: three frames, enough
+  RunClassifier sparse(o);
+  sparse.compute(run_);
+  EXPECT_EQ(sparse.frame_steps(), (std::vector<std::int64_t>{1000, 2500, 4000}));
 }
 
 TEST_F(RealRun, CommandLineReportsLabelAndEvidence) {
   const std::string json = temp_path("classify.json"), row = temp_path("row.csv");
   const std::string cmd = std::string(GRANVDW_BINARY_DIR) + "/analysis/cli/granvdw-analyze classify " + run_ +
-                          " --last 4 --json --protocol anneal -o " + json + " --csv " + row + " 2>/dev/null";
+                          " --last 4 --json --protocol swap --start-amplitude 0.5 -o " + json + " --csv " + row +
+                          " 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::stringstream s;
   s << std::ifstream(json).rdbuf();
   EXPECT_NE(s.str().find("\"label\": \"PC-G\""), std::string::npos) << s.str();
-  EXPECT_NE(s.str().find("\"protocol\": \"anneal\""), std::string::npos);
-  EXPECT_NE(s.str().find("\"crystalline_fraction\": "), std::string::npos);
+  EXPECT_NE(s.str().find("\"protocol\": \"swap\""), std::string::npos);
+  for (const char* field : {"\"crystalline_fraction\": ", "\"phi_pmax_all\": ", "\"q6_fcc\": {", "\"sharp\": true",
+                            "\"z_gmin_mean\": ", "\"gr_second_peak\": ", "\"isolated_fraction\": ",
+                            "\"largest_xi12_cluster\": ", "\"plug\": {", "\"oscillates\": false",
+                            "\"start_A_d\": 0.5"})
+    EXPECT_NE(s.str().find(field), std::string::npos) << field;
   std::stringstream r;
   r << std::ifstream(row).rdbuf();
   EXPECT_EQ(r.str().substr(0, 10), "path,A_d,p");
-  EXPECT_NE(r.str().find(",anneal,1500,PC-G,"), std::string::npos) << r.str();
+  EXPECT_NE(r.str().find(",swap,0.5,1500,PC-G,"), std::string::npos) << r.str();
   for (const auto& p : {json, row}) std::filesystem::remove(p);
 }
 
