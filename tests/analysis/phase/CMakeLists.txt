@@ -5,3 +5,4 @@ granvdw_test(phase_tools_test SOURCES phase_tools_test.cpp LIBS granvdw_analysis
 # Runs the simulator and the analyzer on a short real trajectory.
 granvdw_test(phase_run_classifier_test SOURCES run_classifier_test.cpp LIBS granvdw_analysis)
 add_dependencies(phase_run_classifier_test granvdw-sim granvdw-analyze)
+granvdw_test(phase_criteria_test SOURCES phase_criteria_test.cpp LIBS granvdw_analysis)
