@@ -24,12 +24,21 @@ The sweep file (TOML) names the base configuration and the grid:
     runtime = 60                     # minutes per run (SLURM)
     mem_mb = 1000                    # per run (SLURM)
 
+    [anneal]
+    require_steady = true            # the start must also have a steady energy (default)
+
 Protocols (thesis 3.4.2, 5.3.1), per line of the grid (equal phi, eps, H, g,
 seed), amplitudes sorted:
 - random: a random gas start (init.mode = "random").
-- anneal: start from the final frame of the anneal run at the next higher A;
-  the highest A starts from the random run there (or from a random gas when
-  the sweep has no random protocol), so it adds no run of its own.
+- anneal: "a homogeneous steady state previously simulated at the same
+  filling fraction but with a higher driving amplitude" (thesis 3.4.2):
+  the final frame of the nearest higher-A run of the line (anneal first,
+  then random, amplitude by amplitude upwards) that was classified
+  homogeneous-gas or homogeneous-liquid and, unless require_steady = false,
+  steady. Which one is decided when the run starts (workflow/scripts/point.py);
+  with none the run fails with the labels it found. The highest A starts
+  from the random run there (or from a random gas when the sweep has no
+  random protocol), so it adds no run of its own.
 - swap: start from the final frame of the random run at the mirrored
   amplitude (first with last, second with second-to-last, ...), the
   irreversibility test of thesis 5.3.1; needs the random protocol.
@@ -55,6 +64,10 @@ class Point:
     protocol: str
     values: dict  # grid key -> value, plus "seed"
     source: str = ""  # name of the point whose final frame starts this one
+    source_amplitude: float = None  # its A/d
+    # anneal: (name, A/d) of the runs that may start it, nearest A first; the
+    # first one verified homogeneous does.
+    candidates: list = field(default_factory=list)
     overrides: list = field(default_factory=list)  # "section.key=value"
 
     def meta(self):
@@ -86,7 +99,7 @@ class Sweep:
         with open(self.path, "rb") as f:
             data = tomllib.load(f)
         where = str(self.path)
-        known = {"name", "base", "grid", "runs", "classify", "simulate"}
+        known = {"name", "base", "grid", "runs", "classify", "simulate", "anneal"}
         unknown = set(data) - known
         if unknown:
             raise SweepError("%s: unknown keys %s" % (where, ", ".join(sorted(unknown))))
@@ -113,6 +126,10 @@ class Sweep:
         self.overrides = runs
         self.classify = data.get("classify", {})
         self.simulate = data.get("simulate", {})
+        self.anneal = dict(data.get("anneal", {}))
+        unknown = set(self.anneal) - {"require_steady"}
+        if unknown:
+            raise SweepError("%s: unknown [anneal] keys %s" % (where, ", ".join(sorted(unknown))))
         self.points = self._points()
         self.by_name = {p.name: p for p in self.points}
 
@@ -134,17 +151,26 @@ class Sweep:
             if "random" in self.protocols:
                 points += random.values()
             if "anneal" in self.protocols:
-                above = random[amplitudes[-1]].name if "random" in self.protocols else ""
-                chain = amplitudes[:-1] if "random" in self.protocols else amplitudes
-                for a in reversed(chain):
-                    p = make(a, "anneal", above)
-                    points.append(p)
-                    above = p.name
+                if "random" in self.protocols:
+                    chain = amplitudes[:-1]
+                else:  # the top of the chain starts from a random gas
+                    chain = amplitudes
+                anneal = {a: make(a, "anneal") for a in chain}
+                for i, a in enumerate(chain):
+                    p = anneal[a]
+                    for higher in amplitudes[i + 1:]:
+                        if higher in anneal:
+                            p.candidates.append((anneal[higher].name, higher))
+                        if "random" in self.protocols:
+                            p.candidates.append((random[higher].name, higher))
+                points += [anneal[a] for a in reversed(chain)]
             if "swap" in self.protocols:
                 for i, a in enumerate(amplitudes):
                     partner = amplitudes[len(amplitudes) - 1 - i]
                     if partner != a:
-                        points.append(make(a, "swap", random[partner].name))
+                        p = make(a, "swap", random[partner].name)
+                        p.source_amplitude = partner
+                        points.append(p)
         for p in points:
             p.overrides = self._overrides(p)
         return points
@@ -156,9 +182,13 @@ class Sweep:
         sets.update(self.protocol_overrides[p.protocol])
         if p.source:
             sets.update({"init.mode": "file", "init.from": "runs/%s.h5" % p.source, "init.frame": -1})
-        else:
+        elif not p.candidates:
             sets["init.mode"] = "random"
+        # (a run with candidates gets its init.* when it starts: point.py)
         return ["%s=%s" % (k, toml_value(v)) for k, v in sets.items()]
+
+    def require_steady(self):
+        return bool(self.anneal.get("require_steady", True))
 
     def classify_args(self):
         args = ["--last", str(self.classify.get("last", 20))]

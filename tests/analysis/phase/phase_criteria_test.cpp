@@ -182,11 +182,9 @@ std::vector<Frame> moving_plug(double (*dx)(int), int frames) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(k) + 1);
     packing::jitter(f, 0.004 * kD, rng);
     const double start = Box::wrap((dx(k) - 4 + 9.5) * kD, f.box.lx);
-    for (int i = 0; i < 60; ++i) {  // gas in the 28 d beyond the plug
+    for (int i = 0; i < 60; ++i) {  // gas in the 28 d beyond the plug, across the boundary
       const double x = Box::wrap(start + 28 * kD * std::uniform_real_distribution<double>(0, 1)(rng), f.box.lx);
-      const std::size_t before = f.size();
       packing::add_gas(f, {x, x + 0.01 * kD, f.box.zlo, f.box.zhi}, 1, rng);
-      (void)before;
     }
     out.push_back(f);
   }
