@@ -60,16 +60,16 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
                 static_cast<long long>(run.frame_steps().front()), static_cast<long long>(run.frame_steps().back()));
   out += buf;
   std::snprintf(buf, sizeof buf,
-                "  evidence    gas (N_b = 0)         %.3f of all (the q6 = 0 peak); phi_gas %.4f outside the dense part\n"
+                "  evidence    gas (N_b = 0)         %.3f of all (q6 = 0 peak); gas_phi %.4f beside the dense part\n"
                 "              aggregate gas         %.3f  (aggregates < aggregate_min)\n"
                 "              dense fraction        %.3f  (phi_loc >= phi_dense)\n"
                 "              phi_pmax              %.3f dense mode, %.3f whole distribution\n"
                 "              q6 peaks (dense)      hcp 0.485: %.3f of it, sharpness %.2f; fcc 0.575: %.3f, %.2f\n"
-                "              Z (r_c)               dense %.2f (%.3f at Z >= 11), all %.2f, aggregate gas %.2f\n"
+                "              Z (r_c)               dense %.2f (%.3f at Z >= z_crystal), all %.2f, aggr. gas %.2f\n"
                 "              Z (g(r) minimum)      r_min %.2f d: mean %.2f, width %.2f, dense %.2f\n"
                 "              g(r) second peak      %.3f (rise from g(r_min), less twice its error)\n"
                 "              crystalline fraction  %.3f  of the dense part (fcc %.3f, hcp %.3f)\n"
-                "              solid clusters        %.1f of >= 2 particles, largest %.0f; xi >= 12: %.1f, largest %.0f\n"
+                "              solid clusters        %.1f of >= 2, largest %.0f; of xi >= 12: %.1f, largest %.0f\n"
                 "              x-profile amplitude   %.3f  (k = %d; a uniform gas gives %.3f)\n"
                 "              plug centre           x amplitude %.2f d (%d swings), z %.2f d (%d swings)\n"
                 "              largest aggregate     %.3f  of the particles\n"

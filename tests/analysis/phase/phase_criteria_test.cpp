@@ -50,7 +50,8 @@ Frame quarter_crystal(std::uint64_t seed) {
   const std::size_t crystal = f.size();
   packing::add_jammed(f, {6.2 * kD, 25 * kD, f.box.zlo, f.box.zhi}, 3 * crystal, seed);
   const packing::Region gas{26 * kD, 43 * kD, f.box.zlo, f.box.zhi};
-  packing::add_gas(f, gas, static_cast<std::size_t>(packing::volume_fraction_count(0.03, 17 * kD * f.box.ly * f.box.lz(), kD)), rng);
+  const double volume = (gas.x1 - gas.x0) * f.box.ly * f.box.lz();
+  packing::add_gas(f, gas, static_cast<std::size_t>(packing::volume_fraction_count(0.03, volume, kD)), rng);
   return f;
 }
 
