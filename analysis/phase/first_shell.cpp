@@ -41,6 +41,7 @@ FirstShell::FirstShell(double r_max, double search, double bin) : r_max_(r_max),
 
 void FirstShell::reset() {
   rdf_.reset();
+  too_small_ = false;
   z_sum_.clear();
   z2_sum_.clear();
   z_dense_sum_.clear();
@@ -51,11 +52,15 @@ void FirstShell::reset() {
 void FirstShell::accumulate(const Frame& f, std::span<const std::uint8_t> dense) {
   const std::size_t n = f.size();
   if (dense.size() != n) fail("first shell, frame step " + std::to_string(f.step), "dense mask of another frame");
+  if (too_small_) return;
   if (!rdf_) {
     d_ = f.diameter;
     // RadialDistribution needs r_max <= (zhi - zlo) - d and below half of lx, ly.
     const double r = std::min({r_max_ * d_, f.box.lz() - d_, 0.5 * std::min(f.box.lx, f.box.ly) * (1 - 1e-9)});
-    if (!(r > search_ * d_)) fail("first shell", "the box is too small for g(r) beyond the search range");
+    if (!(r > (search_ + 0.2) * d_)) {
+      too_small_ = true;
+      return;
+    }
     rdf_.emplace(r, static_cast<std::size_t>(std::floor(r / (bin_ * d_))));
     const std::size_t edges = static_cast<std::size_t>(std::ceil(search_ / bin_)) + 2;
     z_sum_.assign(edges, 0);

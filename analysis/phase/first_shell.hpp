@@ -40,7 +40,9 @@ struct FirstShellResult {
 class FirstShell {
  public:
   // r_max, search and bin width in diameters; r_max is clipped to what the
-  // first frame's box allows (RadialDistribution's limits).
+  // first frame's box allows (RadialDistribution's limits). A box that
+  // leaves no room beyond the search range (gap or width below ~2 search)
+  // gets no g(r): too_small(), and a result of NaN.
   FirstShell(double r_max = 2.5, double search = 1.6, double bin = 0.02);
 
   // `dense[i]` marks the dense part of this frame.
@@ -48,6 +50,7 @@ class FirstShell {
   void reset();
 
   std::size_t frames() const { return frames_; }
+  bool too_small() const { return too_small_; }
   // Pooled g(r) (bin centres in diameters); empty before the first frame.
   std::vector<double> r() const;
   std::vector<double> g() const;
@@ -57,6 +60,7 @@ class FirstShell {
   double r_max_, search_, bin_;
   std::optional<RadialDistribution> rdf_;
   double d_ = 0;
+  bool too_small_ = false;
   NeighborList neighbors_;
   std::vector<std::uint32_t> local_;
   // Per cut-off edge k (r < k bin d): sums over particles and frames.

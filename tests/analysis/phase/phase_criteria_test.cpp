@@ -166,6 +166,22 @@ TEST(PhaseCriteria, ZAtTheFirstMinimumOfGr) {
   EXPECT_GT(r.second_peak, 1);
 }
 
+TEST(PhaseCriteria, ThinBoxHasNoFirstShellButIsClassified) {
+  // A 2.5 d gap leaves no g(r) range beyond 1.6 d: NaN, not an error.
+  Frame f;
+  f.diameter = kD;
+  f.box = {30 * kD, 10 * kD, 0, 2.5 * kD};
+  std::mt19937_64 rng(5);
+  packing::add_gas(f, {0, 0, 0, 2.5 * kD}, 100, rng);
+  FirstShell shell;
+  shell.accumulate(f, everyone(f));
+  EXPECT_TRUE(shell.too_small());
+  EXPECT_TRUE(std::isnan(shell.result().r_min));
+  const Evidence e = evidence_of({f});
+  EXPECT_TRUE(std::isnan(e.shell.z_width));
+  EXPECT_EQ(label(e), Phase::homogeneous_gas);
+}
+
 TEST(PhaseCriteria, SwingsCountReversalsBeyondTheThreshold) {
   EXPECT_EQ(count_swings(std::vector<double>{0, 2, 0, 2, 0}, 1), 3);
   EXPECT_EQ(count_swings(std::vector<double>{0, 1, 2, 3, 4}, 1), 0);        // drift
