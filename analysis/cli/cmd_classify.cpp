@@ -187,6 +187,7 @@ std::string json_report(const RunClassifier& run, const std::string& protocol, d
   real("z_gmin_mean", e.shell.z_mean);
   real("z_gmin_width", e.shell.z_width);
   real("z_gmin_dense", e.shell.z_dense);
+  real("z_shell_width", e.z_shell_width);
   real("crystalline_fraction", e.crystalline_fraction);
   real("fcc_fraction", e.fcc_fraction);
   real("hcp_fraction", e.hcp_fraction);

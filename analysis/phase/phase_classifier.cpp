@@ -81,7 +81,7 @@ void PhaseClassifier::compute(const Evidence& e) {
     phase_ = Phase::traveling_wave;
   } else if (decide("liquid", false,
                     {at_least("gr_second_peak", e.shell.second_peak, "liquid_gr_peak_min", t_.liquid_gr_peak_min),
-                     at_least("z_gmin_width", e.shell.z_width, "liquid_z_width_min", t_.liquid_z_width_min)})) {
+                     at_least("z_shell_width", e.z_shell_width, "liquid_z_width_min", t_.liquid_z_width_min)})) {
     phase_ = Phase::homogeneous_liquid;
   } else {
     phase_ = Phase::homogeneous_gas;

@@ -11,7 +11,7 @@
 //   separated?  x_amplitude >= max(x_amplitude_min, noise_factor x_noise)
 //               and dense_fraction >= dense_min: L-G
 //   wave?       wave_amplitude >= wave_amplitude_min and two_peak_frames >= wave_frames_min
-//   liquid?     gr_second_peak >= liquid_gr_peak_min  or  z_gmin_width >= liquid_z_width_min
+//   liquid?     gr_second_peak >= liquid_gr_peak_min  or  z_shell_width >= liquid_z_width_min
 //               homogeneous-liquid, else homogeneous-gas
 //
 // L-G is the liquid-gas coexistence of the non-cohesive system (thesis 3.2),

@@ -224,6 +224,7 @@ Evidence PhaseEvidence::evidence() const {
   e.largest_xi12_cluster = static_cast<double>(largest_xi12_sum_) / f;
   e.largest_aggregate = static_cast<double>(largest_aggregate_sum_) / f / static_cast<double>(particles_);
   e.shell = shell_.result();
+  e.z_shell_width = e.shell.g_min < t_.shell_g_max ? e.shell.z_width : 0;
 
   const std::vector<double> a = x_profile_->amplitudes();
   const std::size_t kmax = std::min(a.size() - 1, static_cast<std::size_t>(t_.profile_modes));

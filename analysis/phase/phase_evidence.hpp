@@ -80,8 +80,10 @@ struct Evidence {
   double solid_clusters = 0, largest_solid_cluster = 0;  // >= 2 particles, frame means
   double xi12_clusters = 0, largest_xi12_cluster = 0;
   double largest_aggregate = 0;     // fraction of the particles, frame mean
-  // g(r) and Z to its first minimum.
+  // g(r) and Z to its first minimum; the width of that Z only where g(r)
+  // dips below shell_g_max there (a first shell), else 0.
   FirstShellResult shell;
+  double z_shell_width = 0;
   // Profiles and motion.
   double x_amplitude = 0;
   int x_mode = 0;

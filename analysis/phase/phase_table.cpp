@@ -23,9 +23,9 @@ const std::vector<std::string> kColumns = {
     "last_step", "isolated_fraction", "gas_phi", "gas_fraction", "dense_fraction", "phi_pmax", "phi_pmax_all",
     "q6_hcp_weight", "q6_hcp_sharpness", "q6_fcc_weight", "q6_fcc_sharpness", "q6_sharpness",
     "crystalline_fraction", "fcc_fraction", "hcp_fraction", "z_gas", "z_dense", "z_mean", "z12_fraction",
-    "r_gmin", "z_gmin_mean", "z_gmin_width", "gr_second_peak", "x_amplitude", "x_mode", "largest_aggregate",
-    "solid_clusters", "largest_solid_cluster", "xi12_clusters", "largest_xi12_cluster", "plug_x_amplitude",
-    "plug_z_amplitude", "plug_oscillates", "wave_amplitude", "two_peak_frames", "warnings"};
+    "r_gmin", "z_gmin_mean", "z_gmin_width", "z_shell_width", "gr_second_peak", "x_amplitude", "x_mode",
+    "largest_aggregate", "solid_clusters", "largest_solid_cluster", "xi12_clusters", "largest_xi12_cluster",
+    "plug_x_amplitude", "plug_z_amplitude", "plug_oscillates", "wave_amplitude", "two_peak_frames", "warnings"};
 
 // What the Markdown table shows, with its heading.
 const std::vector<std::pair<const char*, const char*>> kMarkdown = {
@@ -165,6 +165,7 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol, doub
   set("r_gmin", number(e.shell.r_min));
   set("z_gmin_mean", number(e.shell.z_mean));
   set("z_gmin_width", number(e.shell.z_width));
+  set("z_shell_width", number(e.z_shell_width));
   set("gr_second_peak", number(e.shell.second_peak));
   set("x_amplitude", number(e.x_amplitude));
   set("x_mode", integer(e.x_mode));

@@ -26,6 +26,7 @@ const std::vector<Field>& fields() {
       {"z_crystal", nullptr, &PhaseThresholds::z_crystal},
       {"rdf_max", &PhaseThresholds::rdf_max},
       {"rdf_min_search", &PhaseThresholds::rdf_min_search},
+      {"shell_g_max", &PhaseThresholds::shell_g_max},
       {"swing_min", &PhaseThresholds::swing_min},
       {"plug_concentration_min", &PhaseThresholds::plug_concentration_min},
       {"profile_modes", nullptr, &PhaseThresholds::profile_modes},

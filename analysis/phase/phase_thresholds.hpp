@@ -20,6 +20,7 @@ struct PhaseThresholds {
   int z_crystal = 11;         // z12_fraction: dense particles with Z >= z_crystal (Z ~ 12)
   double rdf_max = 2.5;       // g(r) range (diameters, clipped to the box)
   double rdf_min_search = 1.6;  // the first minimum of g(r) is sought up to this r (diameters)
+  double shell_g_max = 1.0;   // a first shell: g(r) dips below this at its first minimum
   double swing_min = 1.0;     // plug motion: a swing is a retreat of at least this (diameters)
   double plug_concentration_min = 0.3;  // x motion only of a dense part this concentrated in x
   int profile_modes = 4;      // Fourier modes k = 1..profile_modes of the x profile
@@ -36,7 +37,7 @@ struct PhaseThresholds {
   double x_amplitude_min = 0.2;       // x-profile amplitude at or above: separated along x...
   double noise_factor = 4;            // ...and above this multiple of a uniform gas's amplitude
   double liquid_gr_peak_min = 0.2;    // homogeneous: a second g(r) peak of this height: liquid...
-  double liquid_z_width_min = 2.0;    // ...or a Z distribution (to the g(r) minimum) this wide
+  double liquid_z_width_min = 2.0;    // ...or a Z distribution (to a first-shell minimum) this wide
   double wave_amplitude_min = 0.3;    // z-profile rms fluctuation at or above: a moving wave...
   double wave_frames_min = 0.5;       // ...and two or more z peaks in at least this fraction of frames
   int swings_min = 2;                 // the plug oscillates: at least this many swings

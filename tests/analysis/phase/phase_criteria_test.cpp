@@ -179,6 +179,7 @@ TEST(PhaseCriteria, ThinBoxHasNoFirstShellButIsClassified) {
   EXPECT_TRUE(std::isnan(shell.result().r_min));
   const Evidence e = evidence_of({f});
   EXPECT_TRUE(std::isnan(e.shell.z_width));
+  EXPECT_EQ(e.z_shell_width, 0);
   EXPECT_EQ(label(e), Phase::homogeneous_gas);
 }
 
@@ -293,7 +294,7 @@ TEST(PhaseDecisions, ThesisOrderOfTheQuestions) {
   c.compute(e);
   EXPECT_EQ(c.phase(), Phase::homogeneous_liquid);
   e.shell.second_peak = 0;
-  e.shell.z_width = 2.5;  // or a wide Z distribution
+  e.z_shell_width = 2.5;  // or a wide Z distribution to a first-shell minimum
   c.compute(e);
   EXPECT_EQ(c.phase(), Phase::homogeneous_liquid);
 }

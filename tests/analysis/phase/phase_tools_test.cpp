@@ -54,7 +54,7 @@ TEST(PhaseThresholds, FileAndFlagsOverrideDefaults) {
   const PhaseThresholds back = load_thresholds(path);
   EXPECT_EQ(to_toml(back), to_toml(t));
   const auto values = threshold_values(t);
-  ASSERT_EQ(values.size(), 26u);
+  ASSERT_EQ(values.size(), 27u);
   EXPECT_EQ(values[0].first, "phi_dense");
   const auto gas = std::find_if(values.begin(), values.end(), [](const auto& v) { return v.first == "gas_phi_min"; });
   ASSERT_NE(gas, values.end());
