@@ -13,6 +13,8 @@ namespace {
 // Peak positions of the phi_loc distribution (physics.md 5): random close
 // packing and perfect fcc/hcp. Only used in remarks.
 constexpr double kRcpPhi = 0.64, kCrystalPhi = 0.7405;
+// "Only just past" crystal_phi_min: within one phi_loc histogram bin.
+constexpr double kNearPhi = 0.01;
 
 // A NaN value (a mean over an empty part) fails its criterion by a full
 // threshold: it stands for "nothing there".
@@ -104,10 +106,11 @@ void PhaseClassifier::compute(const Evidence& e) {
                   t_.z_crystal);
     remarks_.emplace_back(buf);
   }
-  if (phase_ == Phase::pc_gas && e.phi_pmax < 0.5 * (kRcpPhi + kCrystalPhi) + 0.01) {
+  if (phase_ == Phase::pc_gas && e.phi_pmax < t_.crystal_phi_min + kNearPhi) {
     std::snprintf(buf, sizeof buf,
-                  "phi_pmax = %.3f is only just nearer a crystal (0.74) than random close packing (0.64)",
-                  e.phi_pmax);
+                  "phi_pmax = %.3f is only just past crystal_phi_min %.3f: the dense mode sits between random close "
+                  "packing (%.2f) and a crystal (%.2f)",
+                  e.phi_pmax, t_.crystal_phi_min, kRcpPhi, kCrystalPhi);
     remarks_.emplace_back(buf);
   }
   if (packed) {
