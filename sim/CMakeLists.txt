@@ -3,7 +3,9 @@ add_library(granvdw_sim STATIC
   checkpoint.cpp
   chunks.cpp
   forces.cpp
+  guard.cpp
   init.cpp
+  output_lock.cpp
   progress.cpp
   run.cpp
   signals.cpp

@@ -12,7 +12,9 @@
 #include "granvdw/h5md_writer.hpp"
 #include "granvdw/log.hpp"
 #include "granvdw/version.hpp"
+#include "guard.hpp"
 #include "init.hpp"
+#include "output_lock.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
 #include "simulation.hpp"
@@ -45,14 +47,67 @@ Checkpoint snapshot(const Simulation& sim, const std::string& config_toml, const
                     rng};
 }
 
+// Into an existing one: copy-assignment keeps the vectors' storage.
+void take_snapshot(Checkpoint& c, const Simulation& sim) {
+  c.state = sim.state();
+  c.ref_x = sim.verlet().ref_x();
+  c.ref_y = sim.verlet().ref_y();
+  c.ref_z = sim.verlet().ref_z();
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& k : v) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+// The trajectory a checkpoint is to continue must be the same run, with the
+// same particles, and hold the rows up to the checkpoint. Read only: on any
+// fault the file is left as it was.
+void check_trajectory(const std::string& traj, const std::string& ckpt_path, const Checkpoint& c,
+                      const Config& saved, const Config& cfg) {
+  const TrajectorySummary t = H5mdWriter::inspect(traj);
+  const std::int64_t s = c.state.step;
+  if (t.n != c.state.size())
+    fail(ckpt_path, "holds N = " + std::to_string(c.state.size()) + " particles but the trajectory " + traj +
+                        " has " + std::to_string(t.n) + " per frame");
+  const Config written = parse_config(t.config_toml, traj + " /parameters/config");
+  std::vector<std::string> bad;
+  for (const auto& key : differing_keys(written, saved))
+    if (!may_change_on_resume(key)) bad.push_back(key);
+  if (!bad.empty())
+    fail(ckpt_path, "belongs to another run than " + traj + ": their configurations differ in " + join(bad));
+  if (t.velocities != cfg.output.velocities)
+    fail("output.velocities", std::string("must stay ") + (t.velocities ? "true" : "false") + " when resuming " +
+                                  traj + (t.velocities ? ", which has velocities" : ", which has none"));
+  auto rows_reach = [&](const std::vector<std::int64_t>& steps, std::int64_t every_then, std::int64_t every_now,
+                        const char* what) {
+    const std::int64_t every = std::max(every_then, every_now);
+    if (steps.empty() || every <= 0) return;
+    if (steps.front() > s)
+      fail(ckpt_path, "is at step " + std::to_string(s) + ", before the first " + what + " of " + traj +
+                          " (step " + std::to_string(steps.front()) + ")");
+    if (s - steps.back() > every)
+      fail(ckpt_path, "is at step " + std::to_string(s) + " but the " + what + "s of " + traj + " end at step " +
+                          std::to_string(steps.back()) + ", more than one interval (" + std::to_string(every) +
+                          " steps) earlier: rows in between would be missing");
+  };
+  rows_reach(t.frame_steps, written.output.snapshot_every, cfg.output.snapshot_every, "frame");
+  rows_reach(t.thermo_steps, written.output.thermo_every, cfg.output.thermo_every, "thermo row");
+}
+
 }  // namespace
 
 int run(const RunOptions& opt) {
+  h5::skip_exit_close();
   log::set_quiet(opt.quiet);
   Config cfg = load_config(opt.config_path, opt.overrides);
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   if (opt.output.empty()) fail("-o", "an output trajectory is required");
   const std::string ckpt_path = checkpoint_path(opt.output);
+  // Before anything of a previous run is read or replaced.
+  std::optional<OutputLock> lock;
+  if (!opt.dry_run) lock.emplace(opt.output);
 
   State initial;
   std::string rng_state, origin;
@@ -71,18 +126,15 @@ int run(const RunOptions& opt) {
       const bool n_from_file = saved.init.mode == InitMode::file && key.rfind("system.", 0) == 0;
       if (!may_change_on_resume(key) && !n_from_file) bad.push_back(key);
     }
-    if (!bad.empty()) {
-      std::string list;
-      for (auto& k : bad) list += (list.empty() ? "" : ", ") + k;
-      fail(opt.config_path, "differs from the checkpointed run in " + list +
+    if (!bad.empty())
+      fail(opt.config_path, "differs from the checkpointed run in " + join(bad) +
                                 " (only run.steps and output.* may change on --resume)");
-    }
     const Config requested = cfg;
     cfg = saved;
     cfg.run.steps = requested.run.steps;
     cfg.output = requested.output;
-    if (ckpt->state.step > cfg.run.steps)
-      fail("run.steps", "the checkpoint is at step " + std::to_string(ckpt->state.step) + ", beyond run.steps");
+    validate_checkpoint(ckpt_path, *ckpt, derive(cfg), cfg.run.steps);
+    if (!new_file) check_trajectory(opt.output, ckpt_path, *ckpt, saved, cfg);
     initial = ckpt->state;
     rng_state = ckpt->rng_state;
     origin = "resumed from " + ckpt_path + " at step " + std::to_string(initial.step) +
@@ -130,39 +182,85 @@ int run(const RunOptions& opt) {
   auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
   Progress progress(first, last, sim.state().size(), !opt.quiet);
   int exit_code = 0;
-  for (;;) {
-    const std::int64_t n = sim.step();
-    if (n != first && due(n, o.checkpoint_every)) write_checkpoint(ckpt_path, snapshot(sim, config_toml, rng_state));
-    if (const int sig = signals::pending()) {
-      write_checkpoint(ckpt_path, snapshot(sim, config_toml, rng_state));
-      progress.finish();
-      log::warn("interrupted by signal " + std::to_string(sig) + " at step " + std::to_string(n) +
-                "; checkpoint written, continue with --resume");
-      exit_code = 128 + sig;
-      break;
-    }
-    const bool thermo = due(n, o.thermo_every), frame = due(n, o.snapshot_every);
-    if (!thermo && !frame && n != last) {
-      sim.advance();
+  std::int64_t ckpt_step = ckpt ? first : -1;  // of the checkpoint on disk
+  // The state of the last measured step that passed the guard: what a
+  // stopped run leaves as its checkpoint.
+  Checkpoint good{{}, {}, {}, {}, config_toml, rng_state};
+  bool have_good = false;
+  std::string fault;
+  auto checkpoint = [&](const Checkpoint& c) {
+    write_checkpoint(ckpt_path, c);
+    ckpt_step = c.state.step;
+  };
+  try {
+    for (;;) {
+      const std::int64_t n = sim.step();
+      const bool signalled = signals::pending() != 0;
+      if ((n != first && due(n, o.checkpoint_every)) || signalled || n == last) {
+        if (auto bad = non_finite_particle(sim.state())) {
+          fault = *bad;
+          break;
+        }
+      }
+      if (n != first && due(n, o.checkpoint_every)) checkpoint(snapshot(sim, config_toml, rng_state));
+      if (const int sig = signals::pending()) {
+        checkpoint(snapshot(sim, config_toml, rng_state));
+        progress.finish();
+        log::warn("interrupted by signal " + std::to_string(sig) + " at step " + std::to_string(n) +
+                  "; checkpoint written, continue with --resume");
+        exit_code = 128 + sig;
+        break;
+      }
+      const bool thermo = due(n, o.thermo_every), frame = due(n, o.snapshot_every);
+      if (!thermo && !frame && n != last) {
+        sim.advance();
+        progress.update(n, sim.time());
+        continue;
+      }
+      if (thermo || frame) {
+        sim.compute(true);
+        if (auto bad = find_fault(sim)) {
+          fault = *bad;
+          break;
+        }
+        take_snapshot(good, sim);
+        have_good = true;
+      }
+      const Thermo& t = sim.thermo();
+      if (thermo) out.write_observables(n, t.time, row(t));
+      if (frame) {
+        const auto f = sim.frame_by_id();
+        out.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(),
+                        t.zlo, t.zhi);
+      }
+      if (n == last) {
+        checkpoint(snapshot(sim, config_toml, rng_state));
+        break;
+      }
+      sim.move();
       progress.update(n, sim.time());
-      continue;
     }
-    if (thermo || frame) sim.compute(true);
-    const Thermo& t = sim.thermo();
-    if (thermo) out.write_observables(n, t.time, row(t));
-    if (frame) {
-      const auto f = sim.frame_by_id();
-      out.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(),
-                      t.zlo, t.zhi);
+    if (!fault.empty()) {
+      progress.finish();
+      out.close();
+      std::string what = "step " + std::to_string(sim.step()) + ": " + fault + "; run stopped";
+      if (have_good) {
+        checkpoint(good);
+        what += ", the checkpoint " + ckpt_path + " holds the last good state (step " +
+                std::to_string(good.state.step) + ")";
+      } else {
+        what += " (no earlier good state to checkpoint)";
+      }
+      fail(opt.output, what);
     }
-    if (n == last) {
-      write_checkpoint(ckpt_path, snapshot(sim, config_toml, rng_state));
-      break;
-    }
-    sim.move();
-    progress.update(n, sim.time());
+    out.close();
+  } catch (const Error& e) {
+    if (!fault.empty()) throw;
+    std::string what = e.what();
+    if (ckpt_step >= 0)
+      what += "; the checkpoint " + ckpt_path + " of step " + std::to_string(ckpt_step) + " is kept";
+    throw Error(what);
   }
-  out.flush();
   progress.finish();
   const double secs = progress.elapsed();
   char buf[256];

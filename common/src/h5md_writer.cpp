@@ -38,7 +38,7 @@ void create_element(hid_t parent, const std::string& name, hid_t type, const std
       H5Pset_deflate(dcpl, 1);
     }
     Id d(H5Dcreate2(g, dname, t, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
-    if (!d.valid()) fail(name, "cannot create dataset");
+    if (!d.valid()) fail(name, "cannot create dataset: " + h5::error_reason());
     return d;
   };
   make("step", H5T_STD_I64LE, {}, 1024, false, false);
@@ -53,18 +53,19 @@ hsize_t rows(hid_t d) { return h5::shape(d).at(0); }
 
 void append_row(hid_t parent, const std::string& path, hid_t memtype, const void* data) {
   Id d(H5Dopen2(parent, path.c_str(), H5P_DEFAULT));
-  if (!d.valid()) fail(path, "cannot open dataset for appending");
+  if (!d.valid()) fail(path, "cannot open dataset for appending: " + h5::error_reason());
   auto dims = h5::shape(d);
   const hsize_t at = dims[0];
   dims[0] = at + 1;
-  H5Dset_extent(d, dims.data());
+  if (H5Dset_extent(d, dims.data()) < 0) fail(path, h5::error_reason());
   Id fspace(H5Dget_space(d));
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = at;
   count[0] = 1;
   H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   Id mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
-  if (H5Dwrite(d, memtype, mspace, fspace, H5P_DEFAULT, data) < 0) fail(path, "write failed");
+  if (H5Dwrite(d, memtype, mspace, fspace, H5P_DEFAULT, data) < 0) fail(path, h5::error_reason());
+  h5::close(d, path);
 }
 
 // A row becomes visible to readers when its step is written: values first,
@@ -79,15 +80,19 @@ void append_stamp(hid_t parent, const std::string& name, std::int64_t step, doub
 // Keep only rows with step <= last_step.
 void truncate_element(hid_t parent, const std::string& name, std::int64_t last_step) {
   Id sd(H5Dopen2(parent, (name + "/step").c_str(), H5P_DEFAULT));
+  if (!sd.valid()) fail(name, "missing dataset step");
   std::vector<std::int64_t> steps(rows(sd));
-  if (!steps.empty()) H5Dread(sd, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data());
+  if (!steps.empty() && H5Dread(sd, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data()) < 0)
+    fail(name + "/step", h5::error_reason());
   hsize_t keep = 0;
   while (keep < steps.size() && steps[keep] <= last_step) ++keep;
   for (const char* part : {"/step", "/time", "/value"}) {
     Id d(H5Dopen2(parent, (name + part).c_str(), H5P_DEFAULT));
+    if (!d.valid()) fail(name + part, "missing dataset");
     auto dims = h5::shape(d);
     dims[0] = std::min<hsize_t>(keep, dims[0]);
-    H5Dset_extent(d, dims.data());
+    if (H5Dset_extent(d, dims.data()) < 0) fail(name + part, "cannot truncate: " + h5::error_reason());
+    h5::close(d, name + part);
   }
 }
 
@@ -115,8 +120,16 @@ void write_parameters(hid_t file, const std::string& config_toml) {
 
 H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout, bool overwrite) {
   h5::silence_errors();
-  if (std::filesystem::exists(path) && !overwrite)
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path)) fail(path, "is a directory, not a trajectory file");
+  if (fs::exists(path) && !overwrite)
     fail(path, "exists; refusing to overwrite a trajectory (use --force, or --resume to continue it)");
+  if (fs::exists(path) && h5::held_by_another_process(path))
+    fail(path, "is open in another program (HDF5 file lock); not overwritten");
+  // Built under a temporary name and renamed over `path` only when complete:
+  // an existing file is replaced, never truncated, so a program still
+  // reading it keeps its data.
+  const std::string tmp = path + ".tmp";
   H5mdWriter w;
   w.path_ = path;
   w.layout_ = layout;
@@ -124,8 +137,29 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   // "open for writing" until it is closed, and a killed run could then not be
   // opened by plain readers without h5clear. Flushing after every frame keeps
   // the file consistent instead.
-  w.file_ = Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-  if (!w.file_.valid()) fail(path, "cannot create HDF5 file");
+  w.file_ = Id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!w.file_.valid()) fail(path, "cannot create HDF5 file: " + h5::open_failure(tmp));
+  try {
+    w.build();
+  } catch (const Error& e) {
+    w.file_ = Id();
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    fail(path, std::string("cannot create trajectory: ") + e.what());
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    w.file_ = Id();
+    fs::remove(tmp, ec);
+    fail(path, "cannot create trajectory: " + ec.message());
+  }
+  return w;
+}
+
+void H5mdWriter::build() {
+  H5mdWriter& w = *this;
+  const H5mdLayout& layout = layout_;
 
   Id h5md = h5::create_group(w.file_, "h5md");
   h5::write_attr(h5md, "version", std::vector<int>{1, 1});
@@ -157,8 +191,7 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   }
   create_element(obs, "wall_position", H5T_IEEE_F64LE, {2}, "m", 256, false);
   write_parameters(w.file_, layout.config_toml);
-  w.flush();
-  return w;
+  if (H5Fflush(w.file_, H5F_SCOPE_GLOBAL) < 0) fail("flush", h5::error_reason());
 }
 
 H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout, std::int64_t last_step) {
@@ -167,20 +200,57 @@ H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout,
   w.path_ = path;
   w.layout_ = layout;
   w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
-  if (!w.file_.valid()) fail(path, "cannot open trajectory for resuming");
-  Id all = h5::open_group(w.file_, "particles/all", path);
-  truncate_element(all, "position", last_step);
-  if (layout.velocities) truncate_element(all, "velocity", last_step);
-  Id obs = h5::open_group(w.file_, "observables", path);
-  for (const auto& s : layout.observables) truncate_element(obs, s.name, last_step);
-  truncate_element(obs, "wall_position", last_step);
+  if (!w.file_.valid()) fail(path, "cannot open trajectory for resuming: " + h5::open_failure(path));
+  try {
+    Id all = h5::open_group(w.file_, "particles/all", path);
+    truncate_element(all, "position", last_step);
+    if (layout.velocities) truncate_element(all, "velocity", last_step);
+    Id obs = h5::open_group(w.file_, "observables", path);
+    for (const auto& s : layout.observables) truncate_element(obs, s.name, last_step);
+    truncate_element(obs, "wall_position", last_step);
+  } catch (const Error& e) {
+    fail(path, std::string("cannot resume: ") + e.what());
+  }
   w.flush();
   return w;
+}
+
+TrajectorySummary H5mdWriter::inspect(const std::string& path) {
+  h5::silence_errors();
+  Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!f.valid()) fail(path, "cannot open trajectory: " + h5::open_failure(path));
+  TrajectorySummary t;
+  Id pos = h5::open_dataset(f, "particles/all/position/value", path);
+  const auto dims = h5::shape(pos);
+  if (dims.size() != 3 || dims[2] != 3) fail(path, "particles/all/position/value is not (frames, N, 3)");
+  t.n = dims[1];
+  t.velocities = h5::exists(f, "particles/all/velocity");
+  auto steps = [&](const std::string& name) {
+    Id d = h5::open_dataset(f, name, path);
+    std::vector<std::int64_t> v(rows(d));
+    if (!v.empty() && H5Dread(d, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+      fail(path, "cannot read " + name + ": " + h5::error_reason());
+    return v;
+  };
+  t.frame_steps = steps("particles/all/position/step");
+  t.thermo_steps = steps("observables/kinetic_energy/step");
+  t.config_toml = h5::read_string_dataset(f, "parameters/config", path);
+  return t;
 }
 
 void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, const double* y,
                              const double* z, const double* vx, const double* vy, const double* vz,
                              double zlo, double zhi) {
+  try {
+    append_frame(step, time, x, y, z, vx, vy, vz, zlo, zhi);
+  } catch (const Error& e) {
+    fail(path_, "cannot write the frame of step " + std::to_string(step) + " (" + e.what() + ")");
+  }
+}
+
+void H5mdWriter::append_frame(std::int64_t step, double time, const double* x, const double* y,
+                              const double* z, const double* vx, const double* vy, const double* vz,
+                              double zlo, double zhi) {
   const std::size_t n = layout_.n;
   Id all(H5Gopen2(file_, "particles/all", H5P_DEFAULT));
   Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
@@ -208,16 +278,27 @@ void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, co
 }
 
 void H5mdWriter::write_observables(std::int64_t step, double time, const std::vector<double>& values) {
-  Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
-  std::size_t k = 0;
-  for (const auto& s : layout_.observables) {
-    append_row(obs, s.name + "/value", H5T_NATIVE_DOUBLE, values.data() + k);
-    k += static_cast<std::size_t>(s.width);
+  try {
+    Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));
+    std::size_t k = 0;
+    for (const auto& s : layout_.observables) {
+      append_row(obs, s.name + "/value", H5T_NATIVE_DOUBLE, values.data() + k);
+      k += static_cast<std::size_t>(s.width);
+    }
+    flush();
+    for (const auto& s : layout_.observables) append_stamp(obs, s.name, step, time);
+  } catch (const Error& e) {
+    fail(path_, "cannot write the observables of step " + std::to_string(step) + " (" + e.what() + ")");
   }
-  flush();
-  for (const auto& s : layout_.observables) append_stamp(obs, s.name, step, time);
 }
 
-void H5mdWriter::flush() { H5Fflush(file_, H5F_SCOPE_GLOBAL); }
+void H5mdWriter::flush() {
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail(path_, "cannot flush: " + h5::error_reason());
+}
+
+void H5mdWriter::close() {
+  flush();
+  h5::close(file_, path_);
+}
 
 }  // namespace granvdw

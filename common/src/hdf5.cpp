@@ -1,5 +1,12 @@
 #include "granvdw/hdf5.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include "granvdw/error.hpp"
 
 namespace granvdw::h5 {
@@ -13,22 +20,88 @@ Id& Id::operator=(Id&& o) noexcept {
   return *this;
 }
 
+namespace {
+herr_t close_any(hid_t id) {
+  switch (H5Iget_type(id)) {
+    case H5I_FILE: return H5Fclose(id);
+    case H5I_GROUP: return H5Gclose(id);
+    case H5I_DATASET: return H5Dclose(id);
+    case H5I_DATASPACE: return H5Sclose(id);
+    case H5I_DATATYPE: return H5Tclose(id);
+    case H5I_ATTR: return H5Aclose(id);
+    case H5I_GENPROP_LST: return H5Pclose(id);
+    default: return 0;
+  }
+}
+}  // namespace
+
+// Unchecked: the error path. Writers close with close() to see the result.
 Id::~Id() {
   if (id_ < 0) return;
-  switch (H5Iget_type(id_)) {
-    case H5I_FILE: H5Fclose(id_); break;
-    case H5I_GROUP: H5Gclose(id_); break;
-    case H5I_DATASET: H5Dclose(id_); break;
-    case H5I_DATASPACE: H5Sclose(id_); break;
-    case H5I_DATATYPE: H5Tclose(id_); break;
-    case H5I_ATTR: H5Aclose(id_); break;
-    case H5I_GENPROP_LST: H5Pclose(id_); break;
-    default: break;
-  }
+  close_any(id_);
   id_ = -1;
 }
 
 void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+void skip_exit_close() { H5dont_atexit(); }
+
+namespace {
+struct StackText {
+  std::string os_error, innermost;
+  long err_no = 0;
+};
+// The stack is walked from the innermost call outwards: the first entry is
+// the one that met the failure, and the file driver's own entries carry the
+// system's "errno = N, error message = '...'".
+herr_t collect(unsigned n, const H5E_error2_t* e, void* data) {
+  auto* out = static_cast<StackText*>(data);
+  if (!e->desc) return 0;
+  const std::string d = e->desc;
+  if (n == 0) out->innermost = d;
+  const auto at = d.find("error message = '");
+  if (out->os_error.empty() && at != std::string::npos) {
+    const auto begin = at + 17, end = d.find('\'', begin);
+    out->os_error = d.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    const auto en = d.find("errno = ");
+    if (en != std::string::npos) out->err_no = std::strtol(d.c_str() + en + 8, nullptr, 10);
+  }
+  return 0;
+}
+StackText stack_text() {
+  StackText t;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, collect, &t);
+  H5Eclear2(H5E_DEFAULT);
+  return t;
+}
+}  // namespace
+
+std::string error_reason() {
+  const StackText t = stack_text();
+  if (!t.os_error.empty()) return t.os_error;
+  return t.innermost.empty() ? "HDF5 error" : t.innermost;
+}
+
+bool held_by_another_process(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // also drops the lock if we got it
+  return held;
+}
+
+std::string open_failure(const std::string& path) {
+  const std::string why = error_reason();
+  if (held_by_another_process(path))
+    return "is locked by a running program (HDF5 file lock), e.g. a granvdw-sim still writing it; a reader can "
+           "read it anyway with HDF5_USE_FILE_LOCKING=FALSE";
+  return why;
+}
+
+void close(Id& id, const std::string& where) {
+  if (!id.valid()) return;
+  if (close_any(id.release()) < 0) fail(where, "cannot close: " + error_reason());
+}
 
 bool exists(hid_t loc, const std::string& path) {
   std::string partial;
@@ -53,7 +126,7 @@ Id create_group(hid_t loc, const std::string& path) {
   Id lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl, 1);
   Id g(H5Gcreate2(loc, path.c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT));
-  if (!g.valid()) fail(path, "cannot create HDF5 group");
+  if (!g.valid()) fail(path, "cannot create HDF5 group: " + error_reason());
   return g;
 }
 
@@ -73,7 +146,8 @@ Id fixed_string_type(std::size_t len) {
   return t;
 }
 void replace_attr(hid_t obj, const std::string& name) {
-  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+  if (H5Aexists(obj, name.c_str()) > 0 && H5Adelete(obj, name.c_str()) < 0)
+    fail(name, "cannot replace attribute: " + error_reason());
 }
 }  // namespace
 
@@ -82,7 +156,7 @@ void write_attr(hid_t obj, const std::string& name, const std::string& value) {
   Id t = fixed_string_type(value.size());
   Id s(H5Screate(H5S_SCALAR));
   Id a(H5Acreate2(obj, name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT));
-  H5Awrite(a, t, value.c_str());
+  if (!a.valid() || H5Awrite(a, t, value.c_str()) < 0) fail(name, "cannot write attribute: " + error_reason());
 }
 
 void write_attr(hid_t obj, const std::string& name, const std::vector<std::string>& values) {
@@ -95,21 +169,21 @@ void write_attr(hid_t obj, const std::string& name, const std::vector<std::strin
   hsize_t n = values.size();
   Id s(H5Screate_simple(1, &n, nullptr));
   Id a(H5Acreate2(obj, name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT));
-  H5Awrite(a, t, buf.data());
+  if (!a.valid() || H5Awrite(a, t, buf.data()) < 0) fail(name, "cannot write attribute: " + error_reason());
 }
 
 void write_attr(hid_t obj, const std::string& name, double value) {
   replace_attr(obj, name);
   Id s(H5Screate(H5S_SCALAR));
   Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT));
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+  if (!a.valid() || H5Awrite(a, H5T_NATIVE_DOUBLE, &value) < 0) fail(name, "cannot write attribute: " + error_reason());
 }
 
 void write_attr(hid_t obj, const std::string& name, std::int64_t value) {
   replace_attr(obj, name);
   Id s(H5Screate(H5S_SCALAR));
   Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT64, s, H5P_DEFAULT, H5P_DEFAULT));
-  H5Awrite(a, H5T_NATIVE_INT64, &value);
+  if (!a.valid() || H5Awrite(a, H5T_NATIVE_INT64, &value) < 0) fail(name, "cannot write attribute: " + error_reason());
 }
 
 void write_attr(hid_t obj, const std::string& name, const std::vector<int>& values) {
@@ -117,7 +191,7 @@ void write_attr(hid_t obj, const std::string& name, const std::vector<int>& valu
   hsize_t n = values.size();
   Id s(H5Screate_simple(1, &n, nullptr));
   Id a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT32, s, H5P_DEFAULT, H5P_DEFAULT));
-  H5Awrite(a, H5T_NATIVE_INT, values.data());
+  if (!a.valid() || H5Awrite(a, H5T_NATIVE_INT, values.data()) < 0) fail(name, "cannot write attribute: " + error_reason());
 }
 
 bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
@@ -175,8 +249,9 @@ void write_string_dataset(hid_t loc, const std::string& name, const std::string&
   Id t = fixed_string_type(text.size());
   Id s(H5Screate(H5S_SCALAR));
   Id d(H5Dcreate2(loc, name.c_str(), t, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  if (!d.valid()) fail(name, "cannot create string dataset");
-  H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+  if (!d.valid() || H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()) < 0)
+    fail(name, "cannot write string dataset: " + error_reason());
+  close(d, name);
 }
 
 std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file) {
@@ -207,7 +282,8 @@ void write_array(hid_t loc, const std::string& name, const std::vector<double>& 
   Id s(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   Id d(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!d.valid() || H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    fail(name, "cannot write dataset");
+    fail(name, "cannot write dataset: " + error_reason());
+  close(d, name);
 }
 
 std::vector<double> read_array(hid_t loc, const std::string& name, const std::string& file) {
@@ -225,7 +301,8 @@ void write_array(hid_t loc, const std::string& name, const std::vector<std::uint
   Id s(H5Screate_simple(1, &n, nullptr));
   Id d(H5Dcreate2(loc, name.c_str(), H5T_STD_U32LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (!d.valid() || H5Dwrite(d, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    fail(name, "cannot write dataset");
+    fail(name, "cannot write dataset: " + error_reason());
+  close(d, name);
 }
 
 std::vector<std::uint32_t> read_array_u32(hid_t loc, const std::string& name, const std::string& file) {

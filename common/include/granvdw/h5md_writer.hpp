@@ -24,22 +24,40 @@ struct H5mdLayout {
   std::vector<SeriesSpec> observables;
 };
 
+// What a resumed run must agree with, read without changing the file.
+struct TrajectorySummary {
+  std::size_t n = 0;                      // particles per frame
+  bool velocities = false;
+  std::vector<std::int64_t> frame_steps;  // /particles/all/position/step
+  std::vector<std::int64_t> thermo_steps; // /observables/kinetic_energy/step
+  std::string config_toml;                // /parameters/config
+};
+
+// Every HDF5 call's result is checked: a failure (a full disk) throws
+// "path: what (reason)" at once instead of writing on into a broken file.
 class H5mdWriter {
  public:
-  // Fails if `path` exists unless `overwrite`.
+  // Fails if `path` exists unless `overwrite`, and never replaces a file
+  // another process holds open (HDF5 file lock). Written under PATH.tmp and
+  // renamed, so an existing file is replaced, not truncated.
   static H5mdWriter create(const std::string& path, const H5mdLayout& layout, bool overwrite);
   // Reopens a run for appending; drops rows written after `last_step`.
   static H5mdWriter append(const std::string& path, const H5mdLayout& layout, std::int64_t last_step);
+  static TrajectorySummary inspect(const std::string& path);
 
   void write_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
                    const double* vx, const double* vy, const double* vz, double zlo, double zhi);
   // One row of every observable, in layout order (width values each).
   void write_observables(std::int64_t step, double time, const std::vector<double>& values);
   void flush();
+  void close();  // flush and close, results checked
   const std::string& path() const { return path_; }
 
  private:
   H5mdWriter() = default;
+  void build();
+  void append_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
+                    const double* vx, const double* vy, const double* vz, double zlo, double zhi);
   std::string path_;
   H5mdLayout layout_;
   h5::Id file_;

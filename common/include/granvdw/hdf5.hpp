@@ -22,6 +22,11 @@ class Id {
   hid_t get() const { return id_; }
   operator hid_t() const { return id_; }
   bool valid() const { return id_ >= 0; }
+  hid_t release() {  // the caller closes it
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   hid_t id_ = -1;
@@ -29,6 +34,23 @@ class Id {
 
 // Quiet the library's own error stack printing; we report errors ourselves.
 void silence_errors();
+// Before any other HDF5 call: no library shutdown at exit. After a failed
+// write (disk full) HDF5 1.10 keeps a half-closed file that its exit-time
+// close dereferences and crashes on; files are closed explicitly instead.
+void skip_exit_close();
+
+// Why the last HDF5 call failed: the system's message where the file driver
+// recorded one ("No space left on device"), else the innermost HDF5 entry.
+// Clears the error stack.
+std::string error_reason();
+// Whether another process holds the file's lock (flock, as HDF5 takes it).
+bool held_by_another_process(const std::string& path);
+// The reason to report when H5Fopen/H5Fcreate of `path` failed: the lock
+// held by another program (with the HDF5_USE_FILE_LOCKING hint), or error_reason().
+std::string open_failure(const std::string& path);
+// H5*close with its result checked; throws "where: cannot close: reason".
+// Closing a dataset writes its cached chunks: where a full disk shows.
+void close(Id& id, const std::string& where);
 
 bool exists(hid_t loc, const std::string& path);  // every link on the path
 Id open_group(hid_t loc, const std::string& path, const std::string& file);
