@@ -195,15 +195,16 @@ int run(const RunOptions& opt) {
   try {
     for (;;) {
       const std::int64_t n = sim.step();
-      const bool signalled = signals::pending() != 0;
-      if ((n != first && due(n, o.checkpoint_every)) || signalled || n == last) {
+      const int sig = signals::pending();
+      const bool checkpoint_due = n != first && due(n, o.checkpoint_every);
+      if (checkpoint_due || sig != 0 || n == last) {  // never a non-finite checkpoint
         if (auto bad = non_finite_particle(sim.state())) {
           fault = *bad;
           break;
         }
       }
-      if (n != first && due(n, o.checkpoint_every)) checkpoint(snapshot(sim, config_toml, rng_state));
-      if (const int sig = signals::pending()) {
+      if (checkpoint_due) checkpoint(snapshot(sim, config_toml, rng_state));
+      if (sig != 0) {
         checkpoint(snapshot(sim, config_toml, rng_state));
         progress.finish();
         log::warn("interrupted by signal " + std::to_string(sig) + " at step " + std::to_string(n) +

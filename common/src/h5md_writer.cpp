@@ -138,7 +138,12 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   // opened by plain readers without h5clear. Flushing after every frame keeps
   // the file consistent instead.
   w.file_ = Id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-  if (!w.file_.valid()) fail(path, "cannot create HDF5 file: " + h5::open_failure(tmp));
+  if (!w.file_.valid()) {
+    const std::string why = h5::open_failure(tmp);
+    std::error_code ec;
+    if (!fs::is_directory(tmp)) fs::remove(tmp, ec);  // created, then the superblock did not fit
+    fail(path, "cannot create HDF5 file: " + why);
+  }
   try {
     w.build();
   } catch (const Error& e) {

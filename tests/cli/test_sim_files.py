@@ -288,6 +288,16 @@ class FileSystem(TempDirTest):
         self.assertGreater(kept, 0)
         self.assertIn("of step %d is kept" % kept, line)
 
+    def test_disk_full_from_the_start(self):
+        d = self.mount_tmpfs("full", "size=1m")
+        st = os.statvfs(d)
+        with open(os.path.join(d, "filler"), "wb") as f:
+            f.write(b"\0" * (st.f_bavail * st.f_frsize))
+        out = os.path.join(d, "run.h5")
+        line = error_line(self, sim(["-o", out], SHORT, check=False))
+        self.assertIn(out + ": cannot create HDF5 file: No space left on device", line)
+        self.assertEqual(os.listdir(d), ["filler"])
+
     def test_checkpoint_that_does_not_fit(self):
         d = self.mount_tmpfs("full", "size=2m")
         out = os.path.join(d, "run.h5")
