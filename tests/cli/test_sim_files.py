@@ -6,9 +6,11 @@ were."""
 import glob
 import hashlib
 import os
+import re
 import shutil
 import signal
 import subprocess
+import sys
 import time
 import unittest
 
@@ -266,10 +268,12 @@ class FileSystem(TempDirTest):
                 check=False)
         line = error_line(self, p)
         self.assertIn("No space left on device", line)
-        self.assertIn("cannot write the frame of step", line)
+        # Observables are written before the frame of their step: either may meet the full disk.
+        m = re.search(r"cannot write the (frame|observables) of step (\d+)", line)
+        self.assertTrue(m, line)
         no_temporaries(self, d)
         # The frames before the failure are complete and readable.
-        step = int(line.split("step ", 1)[1].split(" ")[0])
+        step = int(m.group(2))
         with h5py.File(out, "r") as f:
             steps = f["particles/all/position/step"][()]
             np.testing.assert_array_equal(steps, np.arange(step))
@@ -370,8 +374,7 @@ class FileSystem(TempDirTest):
         env = dict(os.environ, HDF5_USE_FILE_LOCKING="FALSE")
         code = ("import h5py,sys\nwith h5py.File(sys.argv[1],'r') as f: "
                 "print(f['particles/all/position/step'].shape[0])")
-        p = subprocess.run(["/usr/bin/python3" if os.path.exists("/usr/bin/python3") else "python3", "-c", code,
-                            out], capture_output=True, text=True, env=env)
+        p = subprocess.run([sys.executable, "-c", code, out], capture_output=True, text=True, env=env)
         return int(p.stdout) if p.returncode == 0 and p.stdout.strip() else 0
 
     def wait_frames(self, out, k):
