@@ -66,6 +66,13 @@ def _drop_last(f):  # particle N-1 removed: ids still a permutation, of 0..N-2
         f[k] = v[keep]
 
 
+def _replace(name, value):
+    def edit(f):
+        del f[name]
+        f[name] = value
+    return edit
+
+
 def _set_attr(name, value):
     def edit(f):
         f.attrs[name] = np.int64(value)
@@ -100,8 +107,7 @@ BAD_CHECKPOINTS = [
     ("id_huge", _set("id", lambda v: v.__setitem__(3, 4000000000)), "out of range"),
     ("id_duplicate", _set("id", lambda v: v.__setitem__(1, v[0])), "appears twice"),
     ("id_missing", _set("id", lambda v: v.__setitem__(np.argmax(v == 0), 1)), "appears twice"),
-    ("id_short", lambda f: f.__delitem__("id") or f.__setitem__("id", np.arange(366, dtype=np.uint32)),
-     "dataset id has 366 values"),
+    ("id_short", _replace("id", np.arange(366, dtype=np.uint32)), "dataset id has 366 values"),
     ("x_nan", _set("x", lambda v: v.__setitem__(5, np.nan)), "non-finite x"),
     ("vz_inf", _set("vz", lambda v: v.__setitem__(7, np.inf)), "non-finite vz"),
     ("az_nan", _set("az", lambda v: v.__setitem__(2, np.nan)), "non-finite az"),
