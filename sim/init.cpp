@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "granvdw/error.hpp"
@@ -22,7 +26,9 @@ class PlacementGrid {
     cells_.resize(static_cast<std::size_t>(nx_) * ny_ * nz_);
   }
   void add(const State& s, std::size_t i) { cells_[cell(s.x[i], s.y[i], s.z[i])].push_back(i); }
-  bool free(const State& s, double x, double y, double z) const {
+  bool free(const State& s, double x, double y, double z) const { return !within(s, x, y, z, d_); }
+  // A particle added so far whose centre lies closer than r <= d to (x, y, z).
+  std::optional<std::size_t> within(const State& s, double x, double y, double z, double r) const {
     const int cx = ix(x), cy = iy(y), cz = iz(z);
     for (int a = -1; a <= 1; ++a)
       for (int b = -1; b <= 1; ++b)
@@ -34,10 +40,10 @@ class PlacementGrid {
             double dx = s.x[j] - x, dy = s.y[j] - y;
             const double dz = s.z[j] - z;
             Box{lx_, ly_, 0, 0}.minimum_image(dx, dy);
-            if (dx * dx + dy * dy + dz * dz < d_ * d_) return false;
+            if (dx * dx + dy * dy + dz * dz < r * r) return j;
           }
         }
-    return true;
+    return std::nullopt;
   }
 
  private:
@@ -51,6 +57,58 @@ class PlacementGrid {
   int nx_, ny_, nz_;
   std::vector<std::vector<std::size_t>> cells_;
 };
+
+// Bytes a run of n particles in this box needs at the least: about 400 per
+// particle (state, Verlet list, force terms; 490 measured at phi = 0.16) and
+// 24 per d^3 of box for the placement grid.
+double bytes_needed(const Params& p, double n) { return 400 * n + 24 * (p.lx / p.d) * (p.ly / p.d) * (p.L / p.d + 2); }
+
+// Memory this process may still take: MemAvailable, or less where a cgroup
+// limits it; infinity where neither can be read.
+double memory_available() {
+  double avail = std::numeric_limits<double>::infinity();
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;) {
+    double kb = 0;
+    if (key == "MemAvailable:" && meminfo >> kb) avail = kb * 1024;
+    meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  std::ifstream max("/sys/fs/cgroup/memory.max"), current("/sys/fs/cgroup/memory.current");
+  double limit = 0, used = 0;
+  if (max >> limit && current >> used) avail = std::min(avail, limit - used);  // "max": no limit
+  return avail;
+}
+
+// Refuses a run that cannot fit before allocating it (std::bad_alloc, or the
+// OOM killer, would say nothing of which key to change).
+void check_memory(const Params& p, double n, const std::string& where) {
+  const double need = bytes_needed(p, n), have = memory_available();
+  if (need <= have) return;
+  char why[320];
+  std::snprintf(why, sizeof why,
+                "N = %.4g particles in a %g x %g x %g d box need about %.3g GiB; %.3g GiB of memory is available",
+                n, p.lx / p.d, p.ly / p.d, p.L / p.d, need / (1 << 30), have / (1 << 30));
+  fail(where, why);
+}
+
+// A start with spheres nearly on top of each other is no physical state: the
+// contact force k (d - r) would fling them apart faster than any step resolves.
+void check_separations(const State& s, const Params& p, const std::string& where) {
+  constexpr double kMinSeparation = 0.5;  // d
+  PlacementGrid grid(p);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (auto j = grid.within(s, s.x[i], s.y[i], s.z[i], kMinSeparation * p.d)) {
+      double dx = s.x[i] - s.x[*j], dy = s.y[i] - s.y[*j];
+      const double dz = s.z[i] - s.z[*j];
+      Box{p.lx, p.ly, 0, 0}.minimum_image(dx, dy);
+      char why[200];
+      std::snprintf(why, sizeof why, "particles %zu and %zu are %.3g d apart; a start needs at least %g d", *j, i,
+                    std::sqrt(dx * dx + dy * dy + dz * dz) / p.d, kMinSeparation);
+      fail(where, why);
+    }
+    grid.add(s, i);
+  }
+}
 
 State from_file(const Config& c, const Params& p, std::mt19937_64& rng, std::string& what) {
   const H5mdReader r(c.init.from);
@@ -66,6 +124,9 @@ State from_file(const Config& c, const Params& p, std::mt19937_64& rng, std::str
     fail("init.from", c.init.from + " has a box of " + std::to_string(b.lx / p.d) + " d x " +
                           std::to_string(b.ly / p.d) + " d, the configuration " + std::to_string(p.lx / p.d) +
                           " d x " + std::to_string(p.ly / p.d) + " d");
+  const std::string where = "init.from: " + c.init.from + " frame " + std::to_string(f);
+  if (r.n_particles() == 0) fail(where, "holds no particles");
+  check_memory(p, static_cast<double>(r.n_particles()), where);
   State s;
   s.resize(r.n_particles());
   r.positions(static_cast<std::size_t>(f), s.x, s.y, s.z);
@@ -73,12 +134,15 @@ State from_file(const Config& c, const Params& p, std::mt19937_64& rng, std::str
   // the wall at z = 0.
   for (auto& z : s.z) z -= b.zlo;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.z[i] < 0 || s.z[i] > p.L)
-      fail("init.from", c.init.from + " frame " + std::to_string(f) + ": particle " + std::to_string(i) +
-                            " lies outside the wall gap of this configuration");
+    if (!(s.z[i] >= 0 && s.z[i] <= p.L))
+      fail(where, "particle " + std::to_string(i) + " lies outside the wall gap of this configuration");
   }
+  check_separations(s, p, where);
   if (r.has_velocities()) {
     r.velocities(static_cast<std::size_t>(f), s.vx, s.vy, s.vz);
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!std::isfinite(s.vx[i]) || !std::isfinite(s.vy[i]) || !std::isfinite(s.vz[i]))
+        fail(where, "particle " + std::to_string(i) + " has a non-finite velocity");
   } else {
     random_velocities(s, c.init.speed.value_or(p.amplitude * p.omega), rng);
   }
@@ -168,6 +232,10 @@ InitialState make_initial_state(const Config& c, const Params& p) {
   std::mt19937_64 rng(c.init.seed);
   const double speed = c.init.speed.value_or(p.amplitude * p.omega);
   State& s = out.state;
+  if (c.init.mode != InitMode::file)
+    check_memory(p, static_cast<double>(p.n),
+                 std::string("box.lx x box.ly x box.lz, ") +
+                     (c.system.n_particles ? "system.n_particles" : "system.filling_fraction"));
   switch (c.init.mode) {
     case InitMode::random: {
       s.resize(static_cast<std::size_t>(p.n));

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "granvdw/error.hpp"
+#include "granvdw/usage.hpp"
 #include "granvdw/version.hpp"
 #include "run.hpp"
 
@@ -13,16 +14,21 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", opt.output, "trajectory to write (H5MD); checkpoint goes to OUTPUT.ckpt")
       ->required();
   app.add_option("--set", opt.overrides, "override a key: section.key=value (repeatable)");
-  app.add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")
+      ->check(granvdw::usage::thread_count());
   app.add_flag("--resume", opt.resume, "continue OUTPUT from its checkpoint (run.steps may be raised)");
   app.add_flag("--force", opt.force, "overwrite an existing OUTPUT");
   app.add_flag("-q,--quiet", opt.quiet, "no start-up report and no progress line");
   app.add_flag("--dry-run", opt.dry_run, "validate the configuration, print derived quantities, write nothing");
   app.set_version_flag("--version", std::string("granvdw-sim ") + granvdw::kVersion);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return granvdw::usage::exit_for(app, e, "granvdw-sim");
+  }
   if (opt.resume && opt.force) {
     std::fprintf(stderr, "error: --resume and --force exclude each other\n");
-    return 2;
+    return granvdw::usage::kExitStatus;
   }
   try {
     return granvdw::run(opt);

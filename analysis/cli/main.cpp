@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "granvdw/error.hpp"
+#include "granvdw/usage.hpp"
 #include "granvdw/version.hpp"
 
 int main(int argc, char** argv) {
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return granvdw::usage::exit_for(app, e, "granvdw-analyze");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

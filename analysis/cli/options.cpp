@@ -5,6 +5,7 @@
 
 #include "granvdw/error.hpp"
 #include "granvdw/h5md_reader.hpp"
+#include "granvdw/usage.hpp"
 
 namespace granvdw {
 
@@ -19,12 +20,12 @@ void add_input_options(CLI::App& command, InputOptions& o) {
   add_positive_option(command, "--rc", o.settings.rc, "neighbour cut-off r_c in units of the diameter");
   command.add_option("--dc", o.settings.d_c, "connection threshold d_c on d_6(i, j)")
       ->capture_default_str()
-      ->check(CLI::Range(-1.0, 1.0));
+      ->check(usage::between(-1.0, 1.0));
   command.add_option("--xi-min", o.settings.xi_min, "solid-like when xi >= XI_MIN")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(usage::non_negative());
   command.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(usage::thread_count());
   command.add_flag("-q,--quiet", o.quiet, "no progress line and no closing report (warnings stay)");
 }
 

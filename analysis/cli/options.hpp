@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "granvdw/usage.hpp"
 #include "pipeline.hpp"
 
 namespace granvdw {
@@ -29,7 +30,7 @@ CLI::App* add_trajectory_command(CLI::App& app, const std::string& name, const s
 // A numeric option that must be positive, its default shown in --help.
 template <class T>
 CLI::Option* add_positive_option(CLI::App& command, const std::string& name, T& value, const std::string& help) {
-  return command.add_option(name, value, help)->capture_default_str()->check(CLI::PositiveNumber);
+  return command.add_option(name, value, help)->capture_default_str()->check(usage::positive());
 }
 
 // A length as given to --diameter: metres, or a number with an H5MD unit

@@ -26,7 +26,7 @@ struct ClassifyCli {
 inline void add_classify_options(CLI::App& cmd, ClassifyCli& o) {
   cmd.add_option("--last", o.options.last, "pool the last LAST frames of the steady part")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(usage::positive());
   cmd.add_option("--from-step", o.from_step,
                  "take the steady part to start at this step instead of detecting it from the energies");
   cmd.add_option("--thresholds", o.thresholds_file, "TOML file of thresholds (name = value; docs/phases.md)");
@@ -36,14 +36,14 @@ inline void add_classify_options(CLI::App& cmd, ClassifyCli& o) {
                  "particle diameter when the file stores none, in metres or with a unit (70e-6, 70um)");
   cmd.add_option("--rc", o.options.analysis.rc, "neighbour cut-off r_c in units of the diameter")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(usage::positive());
   cmd.add_option("--dc", o.options.analysis.d_c, "connection threshold d_c on d_6(i, j)")
       ->capture_default_str()
-      ->check(CLI::Range(-1.0, 1.0));
+      ->check(usage::between(-1.0, 1.0));
   cmd.add_option("--xi-min", o.options.analysis.xi_min, "solid-like when xi >= XI_MIN")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+      ->check(usage::non_negative());
+  cmd.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(usage::thread_count());
 }
 
 // The options with the thresholds file and flags applied (file first).

@@ -1,10 +1,14 @@
 #include "granvdw/config.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <toml++/toml.h>
 
@@ -14,18 +18,32 @@
 namespace granvdw {
 namespace {
 
+// Where each key's value came from, for messages: the file's path or the
+// "--set key=value" that gave it. Keys absent here kept their defaults.
+using Origins = std::map<std::string, std::string>;
+
 using Setter = std::function<void(Config&, const toml::node&, const std::string& where)>;
 
+std::string shown(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 double as_double(const toml::node& n, const std::string& where) {
-  if (auto v = n.value_exact<double>()) return *v;
-  if (auto v = n.value_exact<std::int64_t>()) return static_cast<double>(*v);
-  fail(where, "expected a number");
+  std::optional<double> v = n.value_exact<double>();
+  if (auto i = n.value_exact<std::int64_t>()) v = static_cast<double>(*i);
+  if (!v) fail(where, "expected a number");
+  // inf and nan are TOML floats, but no key of ours means anything by them.
+  if (!std::isfinite(*v)) fail(where, "must be a finite number, not " + shown(*v));
+  return *v;
 }
 std::int64_t as_int(const toml::node& n, const std::string& where) {
   if (auto v = n.value_exact<std::int64_t>()) return *v;
-  if (auto v = n.value_exact<double>())  // accept 1e8 for a step count
-    if (std::isfinite(*v) && std::floor(*v) == *v && std::fabs(*v) < 9e18)
-      return static_cast<std::int64_t>(*v);
+  if (auto v = n.value_exact<double>()) {  // accept 1e8 for a step count
+    if (std::isfinite(*v) && std::floor(*v) == *v && std::fabs(*v) < 9e18) return static_cast<std::int64_t>(*v);
+    if (std::isfinite(*v) && std::floor(*v) == *v) fail(where, shown(*v) + " is beyond the 64-bit integer range");
+  }
   fail(where, "expected an integer");
 }
 bool as_bool(const toml::node& n, const std::string& where) {
@@ -120,7 +138,7 @@ const std::map<std::string, Setter>& setters() {
 #undef INT
 #undef BOOL
 
-void apply_table(Config& c, const toml::table& root, const std::string& source) {
+void apply_table(Config& c, const toml::table& root, const std::string& source, Origins& origins) {
   for (auto&& [section, node] : root) {
     const std::string sec(section.str());
     const toml::table* t = node.as_table();
@@ -132,31 +150,258 @@ void apply_table(Config& c, const toml::table& root, const std::string& source) 
       auto it = setters().find(name);
       if (it == setters().end()) fail(source + ": " + name, "unknown key");
       it->second(c, value, source + ": " + name);
+      origins[name] = source;
     }
   }
 }
 
-// "drive.amplitude=0.5" -> TOML; bare words (model=off) are taken as strings.
-void apply_override(Config& c, const std::string& assignment) {
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t"), last = s.find_last_not_of(" \t");
+  return first == std::string::npos ? "" : s.substr(first, last - first + 1);
+}
+
+// The text as one printable line: control characters as \n, \x01, ...
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char ch : s) {
+    if (ch == '\n') out += "\\n";
+    else if (ch == '\r') out += "\\r";
+    else if (ch == '\t') out += "\\t";
+    else if (ch < 0x20 || ch == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", ch);
+      out += buf;
+    } else out += static_cast<char>(ch);
+  }
+  return out;
+}
+
+// "drive.amplitude=0.5": one key, one value. The value is parsed as a TOML
+// value on its own (never spliced into a document, where a newline could add
+// keys); text that is no TOML value (model=off, from=run.h5) is a string.
+void apply_override(Config& c, const std::string& assignment, Origins& origins) {
+  const std::string where = "--set " + printable(assignment);
+  for (unsigned char ch : assignment)
+    if (ch < 0x20 || ch == 0x7f)
+      fail(where, "contains a control character (a newline?); one --set gives one key one value");
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    fail("--set " + assignment, "expected section.key=value");
-  const std::string sec = assignment.substr(0, dot), key = assignment.substr(dot + 1, eq - dot - 1),
-                    value = assignment.substr(eq + 1);
-  const std::string where = "--set " + sec + "." + key;
-  if (!setters().count(sec + "." + key)) fail(where, "unknown key");
-  toml::table t;
+    fail(where, "expected section.key=value");
+  const std::string name = trimmed(assignment.substr(0, eq)), value = trimmed(assignment.substr(eq + 1));
+  auto it = setters().find(name);
+  if (it == setters().end()) fail(where + ": " + name, "unknown key");
+  std::optional<toml::table> doc;
   try {
-    t = toml::parse("[" + sec + "]\n" + key + " = " + value + "\n");
+    doc = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    try {
-      t = toml::parse("[" + sec + "]\n" + key + " = \"" + value + "\"\n");
-    } catch (const toml::parse_error& e) {
-      fail(where, std::string("cannot parse value: ") + std::string(e.description()));
-    }
   }
-  apply_table(c, t, "--set");
+  if (doc && doc->size() == 1 && doc->contains("v")) {
+    it->second(c, *doc->get("v"), where + ": " + name);
+  } else {
+    // A number TOML refuses is one out of range (1e400, 2^64), not a word.
+    std::string digits = value;
+    std::erase(digits, '_');
+    char* end = nullptr;
+    errno = 0;
+    std::strtod(digits.c_str(), &end);
+    const bool whole = !digits.empty() && end == digits.c_str() + digits.size();
+    const bool integer = digits.find_first_not_of("+-0123456789") == std::string::npos;
+    if (whole && (errno == ERANGE || integer)) fail(where + ": " + name, value + " is out of range");
+    it->second(c, toml::value<std::string>(value), where + ": " + name);
+  }
+  origins[name] = where;
+}
+
+// Checks of a whole configuration. A message starts with where the value at
+// fault came from (the file, or the --set that gave it), then the key.
+class Checker {
+ public:
+  Checker(const std::string& source, const Origins& origins) : source_(source), origins_(origins) {}
+
+  std::string origin(const std::string& key) const {
+    auto it = origins_.find(key);
+    return it == origins_.end() ? source_ : it->second;
+  }
+  void need(bool ok, const std::string& key, const std::string& why) const {
+    if (!ok) fail(origin(key) + ": " + key, why);
+  }
+  // lo <= v <= hi (nan fails too).
+  void within(const std::string& key, double v, double lo, double hi, const std::string& unit) const {
+    need(v >= lo && v <= hi, key,
+         "must lie in [" + shown(lo) + ", " + shown(hi) + "]" + (unit.empty() ? "" : " " + unit) + ", not " +
+             shown(v));
+  }
+  // Which key to blame for a limit that several keys set together: the one
+  // given last (a --set over the file over a default); ties go to `first`.
+  std::string culprit(const std::string& first, std::initializer_list<const char*> others) const {
+    std::string best = first;
+    for (const char* k : others)
+      if (rank(k) > rank(best)) best = k;
+    return best;
+  }
+
+ private:
+  int rank(const std::string& key) const {
+    auto it = origins_.find(key);
+    if (it == origins_.end()) return 0;
+    return it->second.rfind("--set ", 0) == 0 ? 2 : 1;
+  }
+  const std::string& source_;
+  const Origins& origins_;
+};
+
+// Limits beyond which derived quantities overflow or the model stops making
+// sense (README, Configuration). They are far outside any granular material.
+constexpr double kMaxParticles = 1e8;  // 32-bit neighbour-list offsets
+constexpr double kMaxBox = 1e6;        // d, per edge
+
+void check(const Config& c, const std::string& src, const Origins& origins) {
+  const Checker k(src, origins);
+  const double d = c.particles.diameter;
+  k.within("particles.diameter", d, 1e-9, 1, "m");
+  k.within("particles.density", c.particles.density, 1, 1e5, "kg/m^3");
+  k.need(c.contact.stiffness > 0 && c.contact.stiffness <= 1e9, "contact.stiffness",
+         "must be > 0 and at most 1e9 N/m, not " + shown(c.contact.stiffness));
+  k.need(c.contact.restitution > 0 && c.contact.restitution <= 1, "contact.restitution",
+         "must lie in (0, 1], not " + shown(c.contact.restitution));
+  if (c.contact.wall_restitution)
+    k.need(*c.contact.wall_restitution > 0 && *c.contact.wall_restitution <= 1, "contact.wall_restitution",
+           "must lie in (0, 1], not " + shown(*c.contact.wall_restitution));
+  k.within("vdw.hamaker", c.vdw.hamaker, 0, 1e-17, "J (materials: 1e-21 to 1e-18 J)");
+  if (c.vdw.range)
+    k.need(*c.vdw.range > 0 && *c.vdw.range <= d, "vdw.range",
+           "must lie in (0, particles.diameter = " + shown(d) + " m], not " + shown(*c.vdw.range));
+  const double h_cut = c.vdw.range.value_or(0.25 * d);
+  k.within("vdw.h0", c.vdw.h0, 1e-12, 1, "m");
+  // U0 = H d/24 (2/h0 - 1/h_cut) is a well only while h0 < h_cut.
+  {
+    const std::string key = k.culprit("vdw.h0", {"vdw.range"});
+    k.need(c.vdw.h0 < h_cut, key,
+           (key == "vdw.h0" ? shown(c.vdw.h0) + " m must be below the vdW range vdw.range = " + shown(h_cut) + " m"
+                            : shown(h_cut) + " m must exceed vdw.h0 = " + shown(c.vdw.h0) + " m") +
+               " (vdw.range is d/4 unless given): otherwise the well depth U0 is not positive");
+  }
+  k.within("vdw.shift_c", c.vdw.shift_c, 1e-2, 1e4, "");
+  k.need(c.box.lz > 1, "box.lz", "wall gap must exceed one diameter, not " + shown(c.box.lz));
+  k.need(c.box.lz <= kMaxBox, "box.lz", "must be at most " + shown(kMaxBox) + " d, not " + shown(c.box.lz));
+  const double reach = 1 + h_cut / d + c.neighbor.skin;
+  for (const auto& [key, l] : {std::pair{"box.lx", c.box.lx}, std::pair{"box.ly", c.box.ly}}) {
+    k.need(l > 2 * reach, key,
+           "must exceed twice the interaction range plus skin (" + shown(2 * reach) + " d), not " + shown(l));
+    k.need(l <= kMaxBox, key, "must be at most " + shown(kMaxBox) + " d, not " + shown(l));
+  }
+  k.within("drive.amplitude", c.drive.amplitude, 0, 100, "(units of d)");
+  k.need(c.drive.frequency >= 0, "drive.frequency", "must be >= 0 (Hz), not " + shown(c.drive.frequency));
+  k.need(c.gravity.ramp_time >= 0, "gravity.ramp_time", "must be >= 0 (s)");
+  k.need(std::isfinite(c.gravity.g), "gravity.g", "must be finite");
+  k.need(c.neighbor.skin > 0 && c.neighbor.skin < 1, "neighbor.skin", "must lie in (0, 1) diameters");
+  k.need(c.run.dt > 0 && std::isfinite(c.run.dt), "run.dt", "must be > 0 (s)");
+  k.need(c.run.steps >= 0, "run.steps", "must be >= 0");
+  k.need(c.output.snapshot_every >= 0, "output.snapshot_every", "must be >= 0 (0: no frames)");
+  k.need(c.output.thermo_every > 0, "output.thermo_every", "must be > 0");
+  k.need(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: at the end only)");
+  k.need(c.init.crystal_fraction > 0 && c.init.crystal_fraction <= 1, "init.crystal_fraction",
+         "must lie in (0, 1]");
+  if (c.init.speed)
+    k.need(*c.init.speed >= 0 && std::isfinite(*c.init.speed), "init.speed", "must be >= 0 (m/s)");
+  if (c.init.mode == InitMode::file)
+    k.need(!c.init.from.empty(), k.culprit("init.from", {"init.mode"}),
+           "mode \"file\" needs init.from, the H5MD file to start from");
+
+  const double vol_d3 = c.box.lx * c.box.ly * c.box.lz;
+  const double per_particle = M_PI / 6;
+  double phi = 0;
+  if (c.system.n_particles) {
+    k.need(*c.system.n_particles > 0, "system.n_particles", "must be > 0");
+    k.need(*c.system.n_particles <= kMaxParticles, "system.n_particles",
+           "at most " + shown(kMaxParticles) + " particles");
+    phi = *c.system.n_particles * per_particle / vol_d3;
+  } else if (c.system.filling_fraction) {
+    const double f = *c.system.filling_fraction;
+    k.need(f > 0, "system.filling_fraction", "must be > 0");
+    phi = f;
+    const double n = f * vol_d3 / per_particle;
+    const std::string box = " in the " + shown(c.box.lx) + " x " + shown(c.box.ly) + " x " + shown(c.box.lz) +
+                            " d box (box.lx, box.ly, box.lz)";
+    k.need(n <= kMaxParticles, "system.filling_fraction",
+           "gives " + shown(n) + " particles" + box + "; at most " + shown(kMaxParticles));
+    if (c.init.mode != InitMode::file)
+      k.need(std::llround(n) >= 1, "system.filling_fraction", "gives N = 0 particles" + box);
+  } else if (c.init.mode != InitMode::file) {
+    fail(src + ": system", "give filling_fraction or n_particles");
+  }
+  const char* nkey = c.system.n_particles ? "system.n_particles" : "system.filling_fraction";
+  k.need(phi <= 0.7405, nkey, "filling fraction " + std::to_string(phi) +
+                                  " cannot be packed (densest packing is 0.7405)");
+  if (c.init.mode == InitMode::random)
+    k.need(phi <= 0.35, nkey,
+           "filling fraction " + std::to_string(phi) +
+               " is beyond what random sequential placement reaches (about 0.38); use init.mode = "
+               "\"crystal\" or \"file\"");
+
+  // Derived quantities, each blamed on the key given last among those that set it.
+  const Params p = derive(c);
+  const auto tc_keys = {"contact.stiffness", "particles.density", "particles.diameter", "contact.restitution"};
+  k.need(std::isfinite(p.t_contact) && p.t_contact > 0, k.culprit("contact.restitution", tc_keys),
+         "gives no finite collision time t_c (" + shown(p.t_contact) + " s)");
+  {
+    const std::string key = k.culprit("run.dt", tc_keys);
+    char why[240];
+    if (key == "run.dt")
+      std::snprintf(why, sizeof why,
+                    "dt = %g s gives only %.1f steps per collision (t_c = %.4g s); at most t_c/10 allowed", c.run.dt,
+                    p.steps_per_collision, p.t_contact);
+    else
+      std::snprintf(why, sizeof why,
+                    "gives a collision time t_c = %.4g s, only %.1f steps of run.dt = %g s; at least 10 needed "
+                    "(lower run.dt to %.3g s or below)",
+                    p.t_contact, p.steps_per_collision, c.run.dt, p.t_contact / 10);
+    k.need(p.steps_per_collision >= 10, key, why);
+  }
+  if (p.hamaker > 0)
+    k.need(std::isfinite(p.U0) && p.U0 > 0 && std::isfinite(p.A_shift) && p.A_shift > 0,
+           k.culprit("vdw.hamaker", {"vdw.h0", "vdw.range", "vdw.shift_c"}),
+           "gives a well depth U0 = " + shown(p.U0) + " J and A_s = " + shown(p.A_shift) +
+               " J m: both must be finite and positive");
+  // A speed v compresses a contact by about v sqrt(m/k); beyond d/2 spheres
+  // pass through each other and through the walls.
+  const double softness = std::sqrt(p.m / p.k);
+  const auto body_keys = {"contact.stiffness", "particles.density", "particles.diameter"};
+  {
+    const double v = p.amplitude * p.omega;
+    const std::string key = k.culprit(k.culprit("drive.amplitude", {"drive.frequency"}), body_keys);
+    char why[240];
+    std::snprintf(why, sizeof why,
+                  "the wall speed A 2 pi f = %g m/s would compress a contact by %.3g d (v sqrt(m/k)); at most 0.5 d "
+                  "before spheres pass through each other",
+                  v, v * softness / p.d);
+    k.need(v * softness <= 0.5 * p.d, key, why);
+  }
+  if (c.init.speed) {
+    const double v = *c.init.speed;
+    char why[240];
+    std::snprintf(why, sizeof why,
+                  "%g m/s would compress a contact by %.3g d (v sqrt(m/k)); at most 0.5 d before spheres pass "
+                  "through each other",
+                  v, v * softness / p.d);
+    k.need(v * softness <= 0.5 * p.d, k.culprit("init.speed", body_keys), why);
+  }
+  if (c.drive.frequency > 0) {
+    const double steps = 1 / (c.drive.frequency * c.run.dt);
+    char why[200];
+    std::snprintf(why, sizeof why, "the drive period 1/f = %g s spans only %.3g steps of run.dt = %g s; at least 100",
+                  1 / c.drive.frequency, steps, c.run.dt);
+    k.need(steps >= 100, k.culprit("drive.frequency", {"run.dt"}), why);
+  }
+  {
+    const double sag = p.m * std::fabs(p.g) / p.k;
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "g = %g m/s^2 presses a resting sphere %.3g d into the wall (m |g| / k); at most 0.1 d", p.g,
+                  sag / p.d);
+    k.need(sag <= 0.1 * p.d, k.culprit("gravity.g", body_keys), why);
+  }
 }
 
 }  // namespace
@@ -182,6 +427,7 @@ const char* to_string(Lattice l) { return l == Lattice::fcc ? "fcc" : "hcp"; }
 Config parse_config(const std::string& text, const std::string& source,
                     const std::vector<std::string>& overrides) {
   Config c;
+  Origins origins;
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -190,86 +436,30 @@ Config parse_config(const std::string& text, const std::string& source,
     msg << "line " << e.source().begin.line << ": " << e.description();
     fail(source, msg.str());
   }
-  apply_table(c, root, source);
-  for (const auto& o : overrides) apply_override(c, o);
-  validate(c, source);
+  apply_table(c, root, source, origins);
+  for (const auto& o : overrides) apply_override(c, o, origins);
+  check(c, source, origins);
   return c;
 }
 
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) fail(path, "cannot open configuration file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_config(ss.str(), path, overrides);
+  // A configuration is a few kB; a cap keeps /dev/zero or a trajectory given
+  // by mistake from being read into memory whole.
+  constexpr std::size_t kMaxBytes = 1 << 20;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, "is a directory, not a configuration file");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, std::string("cannot open configuration file: ") + std::strerror(errno ? errno : ENOENT));
+  std::string text(kMaxBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) fail(path, "cannot read configuration file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBytes) fail(path, "is larger than 1 MiB: not a configuration file");
+  return parse_config(text, path, overrides);
 }
 
-void validate(const Config& c, const std::string& src) {
-  auto need = [&](bool ok, const char* key, const std::string& why) {
-    if (!ok) fail(src + ": " + key, why);
-  };
-  need(c.particles.diameter > 0, "particles.diameter", "must be > 0 (m)");
-  need(c.particles.density > 0, "particles.density", "must be > 0 (kg/m^3)");
-  need(c.contact.stiffness > 0, "contact.stiffness", "must be > 0 (N/m)");
-  need(c.contact.restitution > 0 && c.contact.restitution <= 1, "contact.restitution",
-       "must lie in (0, 1]");
-  if (c.contact.wall_restitution)
-    need(*c.contact.wall_restitution > 0 && *c.contact.wall_restitution <= 1,
-         "contact.wall_restitution", "must lie in (0, 1]");
-  need(c.vdw.hamaker >= 0, "vdw.hamaker", "must be >= 0 (J)");
-  need(c.vdw.h0 > 0, "vdw.h0", "must be > 0 (m)");
-  if (c.vdw.range) {
-    need(*c.vdw.range > c.vdw.h0, "vdw.range", "must exceed vdw.h0");
-    need(*c.vdw.range <= c.particles.diameter, "vdw.range", "must not exceed one diameter");
-  }
-  need(c.vdw.shift_c > 0, "vdw.shift_c", "must be > 0");
-  need(c.box.lz > 1, "box.lz", "wall gap must exceed one diameter");
-  const double range_d = c.vdw.range.value_or(0.25 * c.particles.diameter) / c.particles.diameter;
-  const double reach = 1 + range_d + c.neighbor.skin;
-  need(c.box.lx > 2 * reach, "box.lx", "must exceed twice the interaction range plus skin");
-  need(c.box.ly > 2 * reach, "box.ly", "must exceed twice the interaction range plus skin");
-  need(c.drive.amplitude >= 0, "drive.amplitude", "must be >= 0 (units of d)");
-  need(c.drive.frequency >= 0, "drive.frequency", "must be >= 0 (Hz)");
-  need(c.gravity.ramp_time >= 0, "gravity.ramp_time", "must be >= 0 (s)");
-  need(std::isfinite(c.gravity.g), "gravity.g", "must be finite");
-  need(c.neighbor.skin > 0 && c.neighbor.skin < 1, "neighbor.skin", "must lie in (0, 1) diameters");
-  need(c.run.dt > 0, "run.dt", "must be > 0 (s)");
-  need(c.run.steps >= 0, "run.steps", "must be >= 0");
-  need(c.output.snapshot_every >= 0, "output.snapshot_every", "must be >= 0 (0: no frames)");
-  need(c.output.thermo_every > 0, "output.thermo_every", "must be > 0");
-  need(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: at the end only)");
-  need(c.init.crystal_fraction > 0 && c.init.crystal_fraction <= 1, "init.crystal_fraction",
-       "must lie in (0, 1]");
-  if (c.init.speed) need(*c.init.speed >= 0, "init.speed", "must be >= 0 (m/s)");
-  if (c.init.mode == InitMode::file) need(!c.init.from.empty(), "init.from", "mode \"file\" needs a file");
-
-  const double vol_d3 = c.box.lx * c.box.ly * c.box.lz;
-  const double per_particle = M_PI / 6;
-  double phi = 0;
-  if (c.system.n_particles) {
-    need(*c.system.n_particles > 0, "system.n_particles", "must be > 0");
-    phi = *c.system.n_particles * per_particle / vol_d3;
-  } else if (c.system.filling_fraction) {
-    need(*c.system.filling_fraction > 0, "system.filling_fraction", "must be > 0");
-    phi = *c.system.filling_fraction;
-  } else if (c.init.mode != InitMode::file) {
-    fail(src + ": system", "give filling_fraction or n_particles");
-  }
-  const char* key = c.system.n_particles ? "system.n_particles" : "system.filling_fraction";
-  need(phi <= 0.7405, key, "filling fraction " + std::to_string(phi) +
-                               " cannot be packed (densest packing is 0.7405)");
-  if (c.init.mode == InitMode::random)
-    need(phi <= 0.35, key,
-         "filling fraction " + std::to_string(phi) +
-             " is beyond what random sequential placement reaches (about 0.38); use init.mode = "
-             "\"crystal\" or \"file\"");
-
-  const Params p = derive(c);
-  char why[160];
-  std::snprintf(why, sizeof why, "dt = %g s gives only %.1f steps per collision (t_c = %.4g s); at most t_c/10 allowed",
-                c.run.dt, p.steps_per_collision, p.t_contact);
-  need(p.steps_per_collision >= 10, "run.dt", why);
-}
+void validate(const Config& c, const std::string& src) { check(c, src, {}); }
 
 std::string to_toml(const Config& c) {
   toml::table t;

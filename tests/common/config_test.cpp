@@ -65,7 +65,7 @@ TEST(Config, ErrorsNameTheKeyAndTheReason) {
   EXPECT_NE(error_of("[system]\nfilling_fraction = 0.8\n").find("cannot be packed"), std::string::npos);
   EXPECT_NE(error_of("[run]\ndt = 2e-5\n").find("run.dt"), std::string::npos);
   EXPECT_NE(error_of("[run]\nsteps = 1.5\n").find("run.steps: expected an integer"), std::string::npos);
-  EXPECT_NE(error_of("", {"drive.amp=1"}).find("--set drive.amp: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("", {"drive.amp=1"}).find("--set drive.amp=1: drive.amp: unknown key"), std::string::npos);
   EXPECT_NE(error_of("[run\n").find("test.toml: line 1"), std::string::npos);
   EXPECT_EQ(error_of("[run]\nsteps = 1e3\n"), "");  // an integral float is a fine step count
 }
