@@ -1,9 +1,10 @@
 # End-to-end tests of the executables, written in Python against Debian's
 # h5py: they read our files the way any other H5MD reader would.
-foreach(t h5md_layout run_control)
+foreach(t h5md_layout run_control bad_input)
   add_test(NAME cli_${t}
            COMMAND ${PYTHON3_DEBIAN} -m unittest -v test_${t}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_${t} PROPERTIES ENVIRONMENT
-    "GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    "GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;\
+GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()

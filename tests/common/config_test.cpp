@@ -1,6 +1,8 @@
 // Configuration: parsing, overrides, validation messages, exact round trip.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "granvdw/config.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/params.hpp"
@@ -68,6 +70,77 @@ TEST(Config, ErrorsNameTheKeyAndTheReason) {
   EXPECT_NE(error_of("", {"drive.amp=1"}).find("--set drive.amp=1: drive.amp: unknown key"), std::string::npos);
   EXPECT_NE(error_of("[run\n").find("test.toml: line 1"), std::string::npos);
   EXPECT_EQ(error_of("[run]\nsteps = 1e3\n"), "");  // an integral float is a fine step count
+}
+
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(Config, NonFiniteNumbersAreRefusedForEveryKey) {
+  for (const char* key : {"particles.diameter", "contact.stiffness", "vdw.hamaker", "vdw.h0", "box.lx",
+                          "drive.frequency", "gravity.g", "gravity.ramp_time", "init.speed", "run.dt"}) {
+    const std::string k(key), sec = k.substr(0, k.find('.')), name = k.substr(k.find('.') + 1);
+    for (const char* v : {"inf", "-inf", "nan"}) {
+      SCOPED_TRACE(k + " = " + v);
+      EXPECT_TRUE(has(error_of("[" + sec + "]\n" + name + " = " + v + "\n"), "test.toml: " + k + ": must be a finite"));
+      EXPECT_TRUE(has(error_of("", {k + "=" + v}), "--set " + k + "=" + v + ": " + k + ": must be a finite"));
+    }
+  }
+  Config c;  // validate() guards configurations built in code too
+  c.vdw.hamaker = std::nan("");
+  EXPECT_THROW(validate(c, "code"), Error);
+}
+
+TEST(Config, MessagesNameWhereTheValueCameFrom) {
+  const std::string text = "[drive]\nfrequency = 50\n";
+  EXPECT_TRUE(has(error_of(text, {"drive.frequency=-1"}), "--set drive.frequency=-1: drive.frequency: must be >= 0"));
+  EXPECT_TRUE(has(error_of("[drive]\nfrequency = -1\n"), "test.toml: drive.frequency: must be >= 0"));
+  // A --set that makes a file's value bad: the --set is named.
+  EXPECT_TRUE(has(error_of("[vdw]\nh0 = 1e-10\n", {"vdw.range=1e-10"}), "--set vdw.range=1e-10: vdw.range: 1e-10 m"));
+  EXPECT_TRUE(has(error_of("[vdw]\nh0 = 1e-4\n"), "test.toml: vdw.h0: 0.0001 m must be below the vdW range"));
+}
+
+TEST(Config, StepsPerCollisionBlameTheKeyGivenLast) {
+  EXPECT_TRUE(has(error_of("[contact]\nstiffness = 1e6\n"), "contact.stiffness: gives a collision time"));
+  EXPECT_TRUE(has(error_of("[contact]\nstiffness = 1e6\n[run]\ndt = 1e-6\n"), "run.dt: dt = 1e-06 s gives only"));
+  EXPECT_TRUE(has(error_of("[run]\ndt = 1e-6\n", {"particles.density=1"}),
+                  "--set particles.density=1: particles.density"));
+  EXPECT_TRUE(has(error_of("[run]\ndt = 2e-5\n"), "test.toml: run.dt: dt = 2e-05 s gives only 6.3 steps"));
+}
+
+TEST(Config, DerivedLimits) {
+  EXPECT_TRUE(has(error_of("[system]\nfilling_fraction = 1e-9\n"), "system.filling_fraction: gives N = 0 particles"));
+  EXPECT_TRUE(has(error_of("[system]\nn_particles = 200_000_000\n"), "system.n_particles: at most 1e+08"));
+  EXPECT_TRUE(has(error_of("[box]\nly = 1e7\n"), "box.ly: must be at most 1e+06 d"));
+  EXPECT_TRUE(has(error_of("[init]\nspeed = 5.0\n"), "init.speed: 5 m/s would compress a contact by 4.04 d"));
+  EXPECT_TRUE(has(error_of("[contact]\nstiffness = 1e-6\n"), "contact.stiffness: the wall speed"));
+  EXPECT_TRUE(has(error_of("[drive]\namplitude = 0\nfrequency = 1e5\n"), "drive.frequency: the drive period"));
+  EXPECT_TRUE(has(error_of("[gravity]\ng = -1e5\n"), "gravity.g: g = -100000 m/s^2 presses"));
+  EXPECT_EQ(error_of("[gravity]\ng = 9.81\n[drive]\namplitude = 0.8\nfrequency = 200\n"), "");
+}
+
+TEST(Config, OverrideSetsOneKeyToOneValue) {
+  EXPECT_TRUE(has(error_of("", {"drive.amplitude=0.5\nbox.lx=3"}),
+                  "--set drive.amplitude=0.5\\nbox.lx=3: contains a control character"));
+  EXPECT_TRUE(has(error_of("", {"drive.amplitude=0.5\r[box]"}), "contains a control character"));
+  Config c = parse_config("", "t", {"drive.amplitude=0.5 # [box] lx = 3", " init.from = my \"odd\" = run.h5 "});
+  EXPECT_EQ(c.drive.amplitude, 0.5);
+  EXPECT_EQ(c.box.lx, Config{}.box.lx);
+  EXPECT_EQ(c.init.from, "my \"odd\" = run.h5");
+  EXPECT_TRUE(has(error_of("", {"drive.amplitude=1e400"}), "drive.amplitude: 1e400 is out of range"));
+  EXPECT_TRUE(has(error_of("", {"run.steps=18446744073709551616"}), "run.steps: 18446744073709551616 is out of range"));
+}
+
+TEST(Config, ConfigurationPathsThatAreNoFile) {
+  auto load_error = [](const std::string& path) {
+    try {
+      load_config(path);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(has(load_error(GRANVDW_SOURCE_DIR "/data"), "data: is a directory"));
+  EXPECT_TRUE(has(load_error(GRANVDW_SOURCE_DIR "/data/none.toml"), "cannot open configuration file: No such file"));
 }
 
 }  // namespace
