@@ -233,7 +233,8 @@ class Checker {
              shown(v));
   }
   // Which key to blame for a limit that several keys set together: the one
-  // given last (a --set over the file over a default); ties go to `first`.
+  // the user touched last (a --set over the file over a default); ties go
+  // to `first`, the key the limit is usually about.
   std::string culprit(const std::string& first, std::initializer_list<const char*> others) const {
     std::string best = first;
     for (const char* k : others)
@@ -324,10 +325,11 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
     const double n = f * vol_d3 / per_particle;
     const std::string box = " in the " + shown(c.box.lx) + " x " + shown(c.box.ly) + " x " + shown(c.box.lz) +
                             " d box (box.lx, box.ly, box.lz)";
-    k.need(n <= kMaxParticles, "system.filling_fraction",
-           "gives " + shown(n) + " particles" + box + "; at most " + shown(kMaxParticles));
-    if (c.init.mode != InitMode::file)
+    if (c.init.mode != InitMode::file) {  // else N is the file's
+      k.need(n <= kMaxParticles, "system.filling_fraction",
+             "gives " + shown(n) + " particles" + box + "; at most " + shown(kMaxParticles));
       k.need(std::llround(n) >= 1, "system.filling_fraction", "gives N = 0 particles" + box);
+    }
   } else if (c.init.mode != InitMode::file) {
     fail(src + ": system", "give filling_fraction or n_particles");
   }
@@ -340,7 +342,7 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
                " is beyond what random sequential placement reaches (about 0.38); use init.mode = "
                "\"crystal\" or \"file\"");
 
-  // Derived quantities, each blamed on the key given last among those that set it.
+  // Derived quantities, each blamed on the key touched last among those that set it.
   const Params p = derive(c);
   const auto tc_keys = {"contact.stiffness", "particles.density", "particles.diameter", "contact.restitution"};
   k.need(std::isfinite(p.t_contact) && p.t_contact > 0, k.culprit("contact.restitution", tc_keys),

@@ -116,6 +116,8 @@ TEST(Config, DerivedLimits) {
   EXPECT_TRUE(has(error_of("[drive]\namplitude = 0\nfrequency = 1e5\n"), "drive.frequency: the drive period"));
   EXPECT_TRUE(has(error_of("[gravity]\ng = -1e5\n"), "gravity.g: g = -100000 m/s^2 presses"));
   EXPECT_EQ(error_of("[gravity]\ng = 9.81\n[drive]\namplitude = 0.8\nfrequency = 200\n"), "");
+  // With init.mode = "file" N is the file's, whatever the filling fraction gives.
+  EXPECT_EQ(error_of("[init]\nmode = \"file\"\nfrom = \"x.h5\"\n[box]\nlx = 1e6\nly = 1e6\n"), "");
 }
 
 TEST(Config, OverrideSetsOneKeyToOneValue) {
