@@ -396,13 +396,25 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
                   1 / c.drive.frequency, steps, c.run.dt);
     k.need(steps >= 100, k.culprit("drive.frequency", {"run.dt"}), why);
   }
-  {
-    const double sag = p.m * std::fabs(p.g) / p.k;
-    char why[200];
+  {  // a sphere falling across the gap
+    const double v = std::sqrt(2 * std::fabs(p.g) * p.L);
+    char why[240];
     std::snprintf(why, sizeof why,
-                  "g = %g m/s^2 presses a resting sphere %.3g d into the wall (m |g| / k); at most 0.1 d", p.g,
-                  sag / p.d);
-    k.need(sag <= 0.1 * p.d, k.culprit("gravity.g", body_keys), why);
+                  "g = %g m/s^2 gives a sphere falling across the wall gap %g m/s, which would compress the wall "
+                  "contact by %.3g d (v sqrt(m/k)); at most 0.5 d",
+                  p.g, v, v * softness / p.d);
+    k.need(v * softness <= 0.5 * p.d, k.culprit(k.culprit("gravity.g", {"box.lz"}), body_keys), why);
+  }
+  if (p.hamaker > 0) {  // the attraction at contact against the spring
+    const double f = p.vdw == VdwModel::original ? p.hamaker * p.d / (24 * p.h0 * p.h0)
+                                                 : p.A_shift * p.shift_c * p.shift_c / (p.d * p.d);
+    char why[240];
+    std::snprintf(why, sizeof why,
+                  "gives a vdW force at contact of %g N, which the contact spring balances only at an overlap of "
+                  "%.3g d (F/k); at most 1 d before centres cross",
+                  f, f / p.k / p.d);
+    k.need(f / p.k <= p.d, k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}),
+           why);
   }
 }
 

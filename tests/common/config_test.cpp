@@ -114,8 +114,11 @@ TEST(Config, DerivedLimits) {
   EXPECT_TRUE(has(error_of("[init]\nspeed = 5.0\n"), "init.speed: 5 m/s would compress a contact by 4.04 d"));
   EXPECT_TRUE(has(error_of("[contact]\nstiffness = 1e-6\n"), "contact.stiffness: the wall speed"));
   EXPECT_TRUE(has(error_of("[drive]\namplitude = 0\nfrequency = 1e5\n"), "drive.frequency: the drive period"));
-  EXPECT_TRUE(has(error_of("[gravity]\ng = -1e5\n"), "gravity.g: g = -100000 m/s^2 presses"));
+  EXPECT_TRUE(has(error_of("[gravity]\ng = -1e5\n"), "gravity.g: g = -100000 m/s^2 gives a sphere falling"));
   EXPECT_EQ(error_of("[gravity]\ng = 9.81\n[drive]\namplitude = 0.8\nfrequency = 200\n"), "");
+  EXPECT_TRUE(has(error_of("[vdw]\nmodel = \"original\"\nhamaker = 1e-17\nh0 = 1e-12\n"),
+                  "vdw.hamaker: gives a vdW force at contact of 29.1667 N"));
+  EXPECT_EQ(error_of("[vdw]\nmodel = \"original\"\n"), "");  // physics.md 2.2: 0.67 d, allowed
   // With init.mode = "file" N is the file's, whatever the filling fraction gives.
   EXPECT_EQ(error_of("[init]\nmode = \"file\"\nfrom = \"x.h5\"\n[box]\nlx = 1e6\nly = 1e6\n"), "");
 }
