@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   granvdw::RunOptions opt;
   app.add_option("config", opt.config_path, "TOML configuration (see data/thesis.toml)")->required();
   app.add_option("-o,--output", opt.output, "trajectory to write (H5MD); checkpoint goes to OUTPUT.ckpt")
-      ->required();
+      ->required()
+      ->check(granvdw::usage::non_empty());
   app.add_option("--set", opt.overrides, "override a key: section.key=value (repeatable)");
   app.add_option("--threads", opt.threads, "OpenMP threads (default: all cores)")
       ->check(granvdw::usage::thread_count());

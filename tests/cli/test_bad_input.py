@@ -59,6 +59,8 @@ CLI_CASES = [
     ("sim", RUN + ["--bogus"], 2, "--bogus"),
     ("sim", RUN + ["--resume", "--force"], 2, "--resume and --force exclude each other"),
     ("sim", ["CONFIG", "-o"], 2, "--output"),
+    ("sim", ["CONFIG", "-o", ""], 2, "--output: must not be empty"),
+    ("sim", ["CONFIG", "CONFIG", "-o", "OUT"], 2, "was not expected"),
     ("sim", [], 2, "config is required"),
     ("analyze", [], 2, "A subcommand is required"),
     ("analyze", ["observables"], 2, "input is required"),

@@ -52,6 +52,10 @@ inline CLI::Validator between(double lo, double hi) {
   return number_in(lo, hi, false, buf, "[" + std::string(buf + 3) + "]");
 }
 
+inline CLI::Validator non_empty() {
+  return CLI::Validator([](std::string& text) { return text.empty() ? std::string("must not be empty") : ""; }, "");
+}
+
 inline CLI::Validator thread_count() {
   const long limit = max_threads();
   return CLI::Validator(
