@@ -7,6 +7,7 @@ add_library(granvdw_common
   src/neighbor_list.cpp
   src/params.cpp
   src/status_line.cpp
+  src/xdmf_writer.cpp
 )
 target_include_directories(granvdw_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granvdw_common PUBLIC GRANVDW_VERSION="${PROJECT_VERSION}")

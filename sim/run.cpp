@@ -12,6 +12,7 @@
 #include "granvdw/h5md_writer.hpp"
 #include "granvdw/log.hpp"
 #include "granvdw/version.hpp"
+#include "granvdw/xdmf_writer.hpp"
 #include "init.hpp"
 #include "progress.hpp"
 #include "signals.hpp"
@@ -163,6 +164,7 @@ int run(const RunOptions& opt) {
     progress.update(n, sim.time());
   }
   out.flush();
+  xdmf::refresh_beside(opt.output);  // for ParaView, which reads no H5MD
   progress.finish();
   const double secs = progress.elapsed();
   char buf[256];

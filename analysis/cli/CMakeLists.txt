@@ -9,6 +9,7 @@ add_library(granvdw_analyze_cli STATIC
   cmd_table.cpp
   cmd_observables.cpp
   cmd_particles.cpp
+  cmd_xdmf.cpp
   cmd_xyz.cpp
   frame_selection.cpp
   observables_output.cpp

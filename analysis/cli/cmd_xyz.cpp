@@ -32,7 +32,7 @@ void run_xyz(const XyzOptions& o) {
   const auto fields = particle_fields();
   // pos takes x, y, z; radius lets OVITO draw the spheres at their size.
   std::vector<io::XyzProperty> properties{{"species", 'S'}, {"pos", 'R', 3}, {"id", 'I'}};
-  for (const ParticleField& f : fields.subspan(3)) properties.push_back({f.name, f.integer ? 'I' : 'R'});
+  for (const ParticleField& f : fields.subspan(3)) properties.push_back({io::xyz_name(f.name), f.integer ? 'I' : 'R'});
   properties.push_back({"radius", 'R'});
   const std::string radius = number(input.diameter() / 2);
 
@@ -46,7 +46,7 @@ void run_xyz(const XyzOptions& o) {
                                        {"Time", number(frame.time)},
                                        {"units", "SI"}}));
     for (std::size_t i = 0; i < frame.size(); ++i) {
-      xyz.text("P");
+      xyz.text(io::kXyzSpecies);
       for (const ParticleField& f : fields.first(3)) xyz.real(f.value(frame, analysis, i));
       xyz.integer(static_cast<std::int64_t>(i));
       for (const ParticleField& f : fields.subspan(3)) xyz.number(f.value(frame, analysis, i), f.integer);

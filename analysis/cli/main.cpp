@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   granvdw::add_particles_command(app);
   granvdw::add_observables_command(app);
   granvdw::add_xyz_command(app);
+  granvdw::add_xdmf_command(app);
   granvdw::add_classify_command(app);
   granvdw::add_table_command(app);
   granvdw::add_predict_command(app);

@@ -4,6 +4,13 @@
 
 namespace granvdw::io {
 
+std::string xyz_name(const std::string& name) {
+  if (name == "Z") return "coordination";
+  if (name == "species" || name == "pos" || name == "charge" || name == "type" || name == "mass")
+    return "granvdw_" + name;
+  return name;
+}
+
 std::string extended_xyz_comment(const Box& box, const std::vector<XyzProperty>& properties,
                                  const std::vector<std::pair<std::string, std::string>>& info) {
   std::string s = "Lattice=\"";

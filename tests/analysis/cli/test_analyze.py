@@ -120,12 +120,12 @@ class PlainH5md(TempDirTest):
         props = head.split("Properties=")[1].split()[0].split(":")
         names = props[0::3]
         widths = [int(w) for w in props[2::3]]
-        self.assertEqual(names, ["species", "pos", "id"] + COLUMNS[5:] + ["radius"])
+        self.assertEqual(names, ["species", "pos", "id", "coordination"] + COLUMNS[6:] + ["radius"])
         self.assertEqual(props[1::3][names.index("q6")], "R")
         self.assertEqual(props[1::3][names.index("cluster")], "I")
         row = lines[2].split()
         self.assertEqual(len(row), sum(widths))
-        self.assertEqual(row[0], "P")
+        self.assertEqual(row[0], "X")
         self.assertAlmostEqual(float(row[-1]), D / 2, delta=1e-18)
 
     def test_observables_of_the_crystal(self):

@@ -1,0 +1,253 @@
+#include "granvdw/xdmf_writer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "granvdw/error.hpp"
+#include "granvdw/h5md_reader.hpp"
+#include "granvdw/hdf5.hpp"
+#include "granvdw/log.hpp"
+
+namespace granvdw::xdmf {
+namespace fs = std::filesystem;
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string real(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string join(const std::vector<unsigned long long>& v) {
+  std::string s;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (k > 0) s += ' ';
+    s += std::to_string(v[k]);
+  }
+  return s;
+}
+
+std::string number_type(const Array& a) {
+  return std::string("NumberType=\"") + (a.integer ? "Int" : "Float") + "\" Precision=\"" +
+         std::to_string(a.precision) + "\"";
+}
+
+// The array as a DataItem. A frame slice is a HyperSlab (start, stride,
+// count rows) in XDMF 2, which ParaView's Xdmf3 readers leave empty; XDMF 3
+// gives it in the heavy-data path, "file:dataset|start:stride:count:dims".
+void data_item(std::ostream& o, const Array& a, int version, const std::string& indent) {
+  const std::string heavy = "Format=\"HDF\" " + number_type(a) + " Dimensions=\"";
+  const std::string source = escape(a.file) + ":" + escape(a.dataset);
+  if (a.frame < 0) {
+    o << indent << "<DataItem " << heavy << join(a.dims) << "\">" << source << "</DataItem>\n";
+    return;
+  }
+  const std::size_t rank = a.dims.size();
+  std::vector<unsigned long long> start(rank, 0), stride(rank, 1), count(a.dims);
+  start[0] = static_cast<unsigned long long>(a.frame);
+  count[0] = 1;
+  const std::vector<unsigned long long> result(a.dims.begin() + 1, a.dims.end());
+  if (version >= 3) {
+    o << indent << "<DataItem " << heavy << join(result) << "\">" << source << '|' << join(start) << ':'
+      << join(stride) << ':' << join(count) << ':' << join(a.dims) << "</DataItem>\n";
+    return;
+  }
+  o << indent << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << join(result) << "\" Type=\"HyperSlab\" "
+    << number_type(a) << ">\n"
+    << indent << "  <DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << join(start) << ' '
+    << join(stride) << ' ' << join(count) << "</DataItem>\n"
+    << indent << "  <DataItem " << heavy << join(a.dims) << "\">" << source << "</DataItem>\n"
+    << indent << "</DataItem>\n";
+}
+
+void field(std::ostream& o, const std::string& name, double value, const std::string& indent) {
+  o << indent << "<Attribute Name=\"" << escape(name) << "\" AttributeType=\"Scalar\" Center=\"Grid\">\n"
+    << indent << "  <DataItem Format=\"XML\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"1\">" << real(value)
+    << "</DataItem>\n"
+    << indent << "</Attribute>\n";
+}
+
+void particle_grid(std::ostream& o, const Series& s, const Frame& f) {
+  const std::string in = "      ";
+  o << "    <Grid Name=\"particles\" GridType=\"Uniform\">\n"
+    << in << "<Time Value=\"" << real(f.time) << "\"/>\n"
+    << in << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.n << "\" NodesPerElement=\"1\"";
+  // XDMF 2 readers make the vertex cells themselves; ParaView's Xdmf3
+  // readers draw nothing without the connectivity (the particle numbers).
+  if (s.version < 3) {
+    o << "/>\n";
+  } else if (!s.connectivity.dataset.empty()) {
+    o << ">\n";
+    data_item(o, s.connectivity, s.version, in + "  ");
+    o << in << "</Topology>\n";
+  } else {
+    o << ">\n" << in << "  <DataItem Format=\"XML\" NumberType=\"Int\" Precision=\"8\" Dimensions=\"" << s.n << "\">";
+    for (std::size_t i = 0; i < s.n; ++i) o << (i ? " " : "") << i;
+    o << "</DataItem>\n" << in << "</Topology>\n";
+  }
+  o << in << "<Geometry GeometryType=\"XYZ\">\n";
+  data_item(o, f.positions, s.version, in + "  ");
+  o << in << "</Geometry>\n";
+  for (const Attribute& a : f.attributes) {
+    o << in << "<Attribute Name=\"" << escape(a.name) << "\" AttributeType=\"" << (a.vector ? "Vector" : "Scalar")
+      << "\" Center=\"Node\">\n";
+    data_item(o, a.data, s.version, in + "  ");
+    o << in << "</Attribute>\n";
+  }
+  field(o, "step", static_cast<double>(f.step), in);
+  field(o, "time", f.time, in);
+  field(o, "lx", s.lx, in);
+  field(o, "ly", s.ly, in);
+  field(o, "zlo", f.zlo, in);
+  field(o, "zhi", f.zhi, in);
+  o << "    </Grid>\n";
+}
+
+// The walls as two rectangles spanning the periodic box.
+void wall_grid(std::ostream& o, const Series& s, const Frame& f) {
+  const std::string in = "      ";
+  o << "    <Grid Name=\"walls\" GridType=\"Uniform\">\n"
+    << in << "<Time Value=\"" << real(f.time) << "\"/>\n"
+    << in << "<Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"2\">\n"
+    << in << "  <DataItem Format=\"XML\" NumberType=\"Int\" Dimensions=\"2 4\">0 1 2 3 4 5 6 7</DataItem>\n"
+    << in << "</Topology>\n"
+    << in << "<Geometry GeometryType=\"XYZ\">\n"
+    << in << "  <DataItem Format=\"XML\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"8 3\">";
+  for (const double z : {f.zlo, f.zhi})
+    o << "0 0 " << real(z) << ' ' << real(s.lx) << " 0 " << real(z) << ' ' << real(s.lx) << ' ' << real(s.ly) << ' '
+      << real(z) << " 0 " << real(s.ly) << ' ' << real(z) << ' ';
+  o << "</DataItem>\n"
+    << in << "</Geometry>\n"
+    << in << "<Attribute Name=\"wall\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
+    << in << "  <DataItem Format=\"XML\" NumberType=\"Int\" Dimensions=\"2\">0 1</DataItem>\n"
+    << in << "</Attribute>\n"
+    << "    </Grid>\n";
+}
+
+struct DatasetInfo {
+  std::vector<unsigned long long> dims;
+  bool integer = false;
+  int precision = 8;
+};
+
+DatasetInfo inspect(hid_t file, const std::string& dataset, const std::string& path) {
+  h5::Id d = h5::open_dataset(file, dataset, path);
+  h5::Id type(H5Dget_type(d));
+  DatasetInfo info;
+  for (const hsize_t n : h5::shape(d)) info.dims.push_back(n);
+  info.integer = H5Tget_class(type) == H5T_INTEGER;
+  info.precision = static_cast<int>(H5Tget_size(type));
+  return info;
+}
+
+}  // namespace
+
+void write(const std::string& path, const Series& s) {
+  std::ostringstream o;
+  o << "<?xml version=\"1.0\" ?>\n"
+    << "<Xdmf Version=\"" << (s.version >= 3 ? "3.0" : "2.0") << "\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
+    << "  <Domain>\n";
+  if (!s.length_unit.empty()) o << "  <Information Name=\"length_unit\" Value=\"" << escape(s.length_unit) << "\"/>\n";
+  for (const auto& [key, value] : s.info)
+    o << "  <Information Name=\"" << escape(key) << "\" Value=\"" << escape(value) << "\"/>\n";
+  o << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Frame& f : s.frames) particle_grid(o, s, f);
+  o << "  </Grid>\n"
+    << "  <Grid Name=\"walls\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Frame& f : s.frames) wall_grid(o, s, f);
+  o << "  </Grid>\n"
+    << "  </Domain>\n"
+    << "</Xdmf>\n";
+
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) fail(path, "cannot write the XDMF file");
+    out << o.str();
+    out.close();
+    if (!out) fail(path, "cannot write the XDMF file");
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) fail(path, "cannot write the XDMF file: " + ec.message());
+}
+
+Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_path) {
+  const H5mdReader reader(h5_path);
+  h5::Id file(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid()) file = h5::Id(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT));
+  if (!file.valid()) fail(h5_path, "cannot open HDF5 file");
+
+  const std::string pos = "/particles/all/position/value", vel = "/particles/all/velocity/value";
+  Series s;
+  s.n = reader.n_particles();
+  double scale = 1;
+  {
+    h5::Id d = h5::open_dataset(file, pos, h5_path);
+    if (h5::has_attr(d, "unit")) s.length_unit = h5::read_attr_string(d, "unit");
+    scale = unit_scale(s.length_unit, h5_path + ": " + pos);
+  }
+  const DatasetInfo p = inspect(file, pos, h5_path);
+  bool with_velocity = reader.has_velocities();
+  DatasetInfo v;
+  if (with_velocity) {
+    v = inspect(file, vel, h5_path);
+    // Only velocities stored at the frames' own steps belong to them.
+    const auto steps = h5::read_array(file, "particles/all/velocity/step", h5_path);
+    with_velocity = v.dims[0] >= reader.n_frames() && steps.size() >= reader.n_frames();
+    for (std::size_t k = 0; with_velocity && k < reader.n_frames(); ++k)
+      with_velocity = static_cast<std::int64_t>(steps[k]) == reader.step(k);
+  }
+
+  const fs::path dir = fs::absolute(xdmf_path).parent_path();
+  const std::string ref = fs::absolute(h5_path).lexically_relative(dir).generic_string();
+  s.info = {{"source", fs::path(h5_path).filename().string()}, {"writer", "granvdw"}};
+  for (std::size_t k = 0; k < reader.n_frames(); ++k) {
+    const Box box = reader.box(k);
+    if (k == 0) {
+      s.lx = box.lx / scale;
+      s.ly = box.ly / scale;
+    }
+    Frame f;
+    f.step = reader.step(k);
+    f.time = reader.time(k);
+    f.zlo = box.zlo / scale;
+    f.zhi = box.zhi / scale;
+    f.positions = {ref, pos, p.dims, static_cast<long long>(k), p.integer, p.precision};
+    if (with_velocity)
+      f.attributes.push_back({"velocity", {ref, vel, v.dims, static_cast<long long>(k), v.integer, v.precision}, true});
+    s.frames.push_back(std::move(f));
+  }
+  return s;
+}
+
+std::string path_beside(const std::string& h5_path) {
+  return fs::path(h5_path).replace_extension(".xdmf").string();
+}
+
+void refresh_beside(const std::string& h5_path) {
+  const std::string out = path_beside(h5_path);
+  try {
+    write(out, describe_trajectory(h5_path, out));
+  } catch (const std::exception& e) {
+    log::warn(std::string("no ParaView description written: ") + e.what());
+  }
+}
+
+}  // namespace granvdw::xdmf
