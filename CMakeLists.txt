@@ -65,3 +65,36 @@ install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/scripts 
         PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY workflow/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/workflow USE_SOURCE_PERMISSIONS
         PATTERN "__pycache__" EXCLUDE)
+
+# The installed tree works on its own (README, "Installed use"): programs in
+# PREFIX/bin, which share/granvdw/scripts/sweep and workflow/Snakefile find
+# there; man pages made by help2man from each program's --help (when
+# help2man is found); bash completion.
+install(FILES completion/granvdw.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME granvdw-sim)
+install(FILES completion/granvdw.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME granvdw-analyze)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  set(man_pages "")
+  foreach(tool IN ITEMS granvdw-sim granvdw-analyze)
+    set(page ${PROJECT_BINARY_DIR}/man/${tool}.1)
+    if(tool STREQUAL granvdw-sim)
+      set(what "soft-sphere MD of a vibrated granular gas with van der Waals cohesion")
+    else()
+      set(what "structure and phase observables of a granular trajectory (H5MD)")
+    endif()
+    add_custom_command(OUTPUT ${page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
+      COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section=1 --source=granvdw "--name=${what}"
+              --version-string=${PROJECT_VERSION} --output=${page} $<TARGET_FILE:${tool}>
+      DEPENDS ${tool}
+      COMMENT "help2man ${tool}"
+      VERBATIM)
+    list(APPEND man_pages ${page})
+  endforeach()
+  add_custom_target(man ALL DEPENDS ${man_pages})
+  install(FILES ${man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+else()
+  message(STATUS "help2man not found: no man pages (scripts/install-deps installs it)")
+endif()

@@ -19,10 +19,16 @@ The sweep file (TOML) names the base configuration and the grid:
     last = 5                         # frames pooled (classify --last)
     thresholds = "my.toml"           # optional, relative to the sweep file
     threshold = ["gas_min=0.03"]     # optional overrides
+    runtime = 30                     # minutes per classification (SLURM)
+    mem_mb = 2000                    # per classification (SLURM)
     [simulate]
     threads = 1                      # OpenMP threads per run
     runtime = 60                     # minutes per run (SLURM)
     mem_mb = 1000                    # per run (SLURM)
+    partition = "long"               # optional, SLURM partition of the runs
+    [slurm]                          # optional, for Snakemake's --slurm executor
+    account = "myproject"            # sbatch -A of every job
+    partition = "short"              # sbatch -p of every job without its own
 
 Protocols (thesis 3.4.2, 5.3.1), per line of the grid (equal phi, eps, H, g,
 seed), amplitudes sorted:
@@ -86,7 +92,7 @@ class Sweep:
         with open(self.path, "rb") as f:
             data = tomllib.load(f)
         where = str(self.path)
-        known = {"name", "base", "grid", "runs", "classify", "simulate"}
+        known = {"name", "base", "grid", "runs", "classify", "simulate", "slurm"}
         unknown = set(data) - known
         if unknown:
             raise SweepError("%s: unknown keys %s" % (where, ", ".join(sorted(unknown))))
@@ -113,6 +119,7 @@ class Sweep:
         self.overrides = runs
         self.classify = data.get("classify", {})
         self.simulate = data.get("simulate", {})
+        self.slurm = data.get("slurm", {})
         self.points = self._points()
         self.by_name = {p.name: p for p in self.points}
 
@@ -159,6 +166,18 @@ class Sweep:
         else:
             sets["init.mode"] = "random"
         return ["%s=%s" % (k, toml_value(v)) for k, v in sets.items()]
+
+    def slurm_resources(self, table):
+        """slurm_account and slurm_partition of the [slurm] table, the
+        partition overridden by the rule's own table; Snakemake's --slurm
+        executor passes them to sbatch (the cluster profile ignores them)."""
+        out = {}
+        if "account" in self.slurm:
+            out["slurm_account"] = str(self.slurm["account"])
+        partition = table.get("partition", self.slurm.get("partition"))
+        if partition is not None:
+            out["slurm_partition"] = str(partition)
+        return out
 
     def classify_args(self):
         args = ["--last", str(self.classify.get("last", 20))]

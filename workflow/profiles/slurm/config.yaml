@@ -1,4 +1,5 @@
-# Snakemake profile for a SLURM cluster (Snakemake 7):
+# Snakemake profile for a SLURM cluster through sbatch (Snakemake 7 --cluster;
+# workflow/profiles/slurm-executor uses Snakemake's own --slurm instead):
 #   scripts/sweep data/sweeps/NAME.toml --slurm
 #   snakemake -s workflow/Snakefile --profile workflow/profiles/slurm --directory OUT --config sweep=... bin=...
 # Every simulate job is one sbatch job with the threads, memory (mem_mb) and

@@ -1,0 +1,56 @@
+# Bash completion for granvdw-sim and granvdw-analyze (installed as
+# share/bash-completion/completions/granvdw-sim and granvdw-analyze). The
+# subcommands and options are read from the programs' own --help at
+# completion time, so they never fall out of step with them.
+
+_granvdw_help_options() {  # PROGRAM [SUBCOMMAND]: the options its --help lists
+  "$@" --help 2>/dev/null | grep -oE '(^|[ ,])--?[A-Za-z][-A-Za-z0-9]*' | tr -d ' ,' | sort -u
+}
+
+_granvdw_files() {  # PATTERN: matching files, and directories to descend into
+  compopt -o filenames 2>/dev/null
+  COMPREPLY=($(compgen -f -X "!$1" -- "$cur") $(compgen -d -- "$cur"))
+}
+
+_granvdw_sim() {
+  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD - 1]}
+  case $prev in
+    -o | --output) _granvdw_files '*.h5'; return ;;
+    --set | --threads) return ;;
+  esac
+  if [[ $cur == -* ]]; then
+    COMPREPLY=($(compgen -W "$(_granvdw_help_options "${COMP_WORDS[0]}")" -- "$cur"))
+  else
+    _granvdw_files '*.toml'
+  fi
+}
+
+_granvdw_analyze() {
+  local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD - 1]} sub="" w
+  for w in "${COMP_WORDS[@]:1:COMP_CWORD-1}"; do
+    [[ $w != -* ]] && { sub=$w; break; }
+  done
+  if [[ -z $sub ]]; then
+    local subs
+    subs=$("${COMP_WORDS[0]}" --help 2>/dev/null | awk '/^Subcommands:/ {on = 1; next} on && NF {print $1}')
+    COMPREPLY=($(compgen -W "$subs --help --version" -- "$cur"))
+    return
+  fi
+  case $prev in
+    -o | --output | --particles | --markdown | --boundary) _granvdw_files '*.*'; return ;;
+    --csv) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
+    --frames | --diameter | --rc | --dc | --xi-min | --threads | --bins | --rdf-max | --rdf-bins | --x-bin | --z-bin) return ;;
+  esac
+  if [[ $cur == -* ]]; then
+    COMPREPLY=($(compgen -W "$(_granvdw_help_options "${COMP_WORDS[0]}" "$sub")" -- "$cur"))
+  elif [[ $sub == table ]]; then
+    _granvdw_files '*.@(csv|json)'
+  elif [[ $sub == predict ]]; then
+    _granvdw_files '*.toml'
+  else
+    _granvdw_files '*.h5'
+  fi
+}
+
+complete -F _granvdw_sim granvdw-sim
+complete -F _granvdw_analyze granvdw-analyze
