@@ -20,6 +20,26 @@ STYLES = {
 }
 
 
+PREFIXES = [(1, ""), (1e-3, "m"), (1e-6, "\u00b5"), (1e-9, "n"), (1e-12, "p"), (1e-15, "f"), (1e-18, "a")]
+
+
+def si_scale(values, unit):
+    """(factor, "unit with prefix") that puts the largest |value| in [1, 1000):
+    axes of J-sized small numbers read 12 pJ, not 1.2e-11 with an offset."""
+    import numpy as np
+    top = max((float(np.nanmax(np.abs(v))) for v in values if np.size(v)), default=0.0)
+    for factor, prefix in PREFIXES:
+        if top >= factor or factor == PREFIXES[-1][0]:
+            return 1 / factor, prefix + unit
+    return 1.0, unit
+
+
+def plain_axis(axis):
+    """No offset and no power-of-ten multiplier on an axis (values already scaled)."""
+    axis.get_major_formatter().set_useOffset(False)
+    axis.get_major_formatter().set_scientific(False)
+
+
 def save(fig, prefix):
     """PREFIX.png and PREFIX.pdf; returns their paths."""
     paths = [prefix + ".png", prefix + ".pdf"]

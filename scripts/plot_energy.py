@@ -13,9 +13,8 @@ import argparse
 import json
 
 import h5py
-import numpy as np
 
-from plot_common import plt, save
+from plot_common import plain_axis, plt, save, si_scale
 
 
 def series(f, name):
@@ -39,19 +38,25 @@ def main():
     t = s["kinetic_energy"][0]
     potential = sum(s[n][1] for n in ("elastic_energy", "vdw_energy", "gravity_energy") if s[n] is not None)
 
+    top_series = [s["kinetic_energy"][1], potential] + ([s["total_energy"][1]] if s["total_energy"] else [])
+    k_top, unit_top = si_scale(top_series, "J")
+    k_bottom, unit_bottom = si_scale([s[n][1] for n in ("wall_work", "dissipated_energy") if s[n] is not None], "J")
+
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True, constrained_layout=True)
-    top.plot(t, s["kinetic_energy"][1], lw=0.8, label="kinetic")
-    top.plot(t, potential, lw=0.8, label="potential (elastic + vdW)")
+    top.plot(t, s["kinetic_energy"][1] * k_top, lw=0.8, label="kinetic")
+    top.plot(t, potential * k_top, lw=0.8, label="potential (elastic + vdW)")
     if s["total_energy"] is not None:
-        top.plot(*s["total_energy"], lw=0.8, label="total")
-    top.set_ylabel("energy (J)")
+        top.plot(s["total_energy"][0], s["total_energy"][1] * k_top, lw=0.8, label="total")
+    top.set_ylabel("energy (%s)" % unit_top)
     top.legend(fontsize=8)
     for n, label in (("wall_work", "work by the walls"), ("dissipated_energy", "dissipated")):
         if s[n] is not None:
-            bottom.plot(*s[n], lw=0.8, label=label)
-    bottom.set_ylabel("cumulative (J)")
+            bottom.plot(s[n][0], s[n][1] * k_bottom, lw=0.8, label=label)
+    bottom.set_ylabel("cumulative (%s)" % unit_bottom)
     bottom.set_xlabel("time (s)")
     bottom.legend(fontsize=8)
+    for ax in (top, bottom):
+        plain_axis(ax.yaxis)
 
     if a.classify:
         with open(a.classify) as f:

@@ -6,6 +6,13 @@
 
 One curve per observables file, labelled with the A/d and phi of its source
 run, against r/d. Writes PREFIX.png and PREFIX.pdf.
+
+g(r) is normalised by an ideal gas spread uniformly over the slab
+(analysis/density/rdf.hpp). A vibrated gas is not uniform in z: it is
+denser in some layers, so its pairs at a few diameters outnumber the
+uniform gas's by <n(z)^2> / <n(z)>^2, and g levels off there, not at 1 (1.1
+to 1.2 for the demo gas). That level, from the observables' z profile, is
+drawn dashed in the curve's colour.
 """
 import argparse
 import os
@@ -13,6 +20,20 @@ import os
 import h5py
 
 from plot_common import plt, run_parameters, save, source_of
+
+
+def z_plateau(f, d):
+    """<n^2> / <n>^2 over the accessible slab from the z profile's counts (the
+    Poisson part of the squares taken off); None without a z profile."""
+    if "profiles/z/counts" not in f:
+        return None
+    c = f["profiles/z/counts"][()].astype(float)
+    z = f["profiles/z/position"][()]
+    gap = float(f["frames/wall_top"][()].mean() - f["frames/wall_bottom"][()].mean())
+    inside = c[(z > d / 2) & (z < gap - d / 2)]
+    if inside.size == 0 or inside.mean() <= 0:
+        return None
+    return float(((inside ** 2).mean() - inside.mean()) / inside.mean() ** 2)
 
 
 def main():
@@ -33,12 +54,15 @@ def main():
             label = "A = %g d, phi = %.3g" % (par["A_d"], par["phi"])
         with h5py.File(path, "r") as f:
             d = float(f.attrs["diameter"])
-            curves.append((label, f["rdf/r"][()] / d, f["rdf/g"][()]))
-    curves.sort()
+            curves.append((label, f["rdf/r"][()] / d, f["rdf/g"][()], z_plateau(f, d)))
+    curves.sort(key=lambda c: c[0])
 
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for label, r, g in curves:
-        ax.plot(r, g, lw=1.2, label=label)
+    for label, r, g, plateau in curves:
+        line, = ax.plot(r, g, lw=1.2, label=label)
+        if plateau is not None:
+            ax.axhline(plateau, color=line.get_color(), lw=0.8, ls="--",
+                       label=r"$\langle n(z)^2\rangle/\langle n(z)\rangle^2$ = %.3f" % plateau)
     ax.axhline(1, color="grey", lw=0.6, ls=":")
     if a.ymax:
         ax.set_ylim(top=a.ymax)

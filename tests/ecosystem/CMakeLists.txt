@@ -16,3 +16,4 @@ add_test(NAME ecosystem_install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
 set_tests_properties(ecosystem_install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 eco_test(slurm test_slurm)
+eco_test(plots test_plots)

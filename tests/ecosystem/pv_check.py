@@ -12,6 +12,7 @@ import sys
 from paraview import servermanager as sm
 from paraview import simple
 
+
 def check(path, reader_name, colour, png):
     if reader_name == "auto":
         reader = simple.OpenDataFile(path)

@@ -145,7 +145,8 @@ if [[ -f $f ]]; then [[ $(cat "$f") == 0 ]] && echo "$id|COMPLETED" || echo "$id
                             os.path.join(SOURCE, "workflow", "profiles", "slurm-executor"), "-j", "2"],
                            capture_output=True, text=True, env=env, timeout=240)
         if p.returncode != 0:
-            logs = [os.path.join(r, n) for r, _, ns in os.walk(os.path.join(out, ".snakemake", "slurm_logs")) for n in ns]
+            top = os.path.join(out, ".snakemake", "slurm_logs")
+            logs = [os.path.join(r, n) for r, _, ns in os.walk(top) for n in ns]
             self.fail(p.stdout[-3000:] + p.stderr[-3000:] + "".join(open(f).read()[-2000:] for f in logs))
         self.assertTrue(os.path.exists(os.path.join(out, "phase_diagram.csv")))
         with open(log) as f:

@@ -1,0 +1,95 @@
+"""The plotting scripts (scripts/plot_*.py) on a small run: what their axes
+say. Each script's main() runs here with its figure caught before saving."""
+import importlib
+import os
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+
+SOURCE = os.environ["GRANVDW_SOURCE_DIR"]
+sys.path.insert(0, os.path.join(SOURCE, "tests", "cli"))
+sys.path.insert(0, os.path.join(SOURCE, "scripts"))
+from simtest import sim  # noqa: E402
+
+ANALYZE = os.environ["GRANVDW_ANALYZE"]
+
+
+def analyze(args):
+    p = subprocess.run([ANALYZE] + list(args), capture_output=True, text=True)
+    if p.returncode != 0:
+        raise AssertionError(f"granvdw-analyze {' '.join(args)} exited {p.returncode}:\n{p.stderr}")
+
+
+def figure_of(script, args):
+    """Runs scripts/SCRIPT.py main() with ARGS; returns the figure it saves."""
+    module = importlib.import_module(script)
+    caught = []
+    module.save = lambda fig, prefix: caught.append(fig) or []
+    argv, sys.argv = sys.argv, [script] + list(args)
+    try:
+        module.main()
+    finally:
+        sys.argv = argv
+    fig = caught[0]
+    fig.canvas.draw()
+    return fig
+
+
+class Plots(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        import tempfile
+        cls._dir = tempfile.TemporaryDirectory()
+        d = cls._dir.name
+        cls.traj = os.path.join(d, "run.h5")
+        sim(["-o", cls.traj], ["drive.amplitude=0.46", "vdw.hamaker=4e-19"])
+        cls.obs = os.path.join(d, "obs.h5")
+        analyze(["observables", cls.traj, "--frames=:", "-o", cls.obs, "-q", "--rdf-max", "4"])
+        cls.csv = os.path.join(d, "p.csv")
+        analyze(["particles", cls.traj, "--frames", "-1", "-o", cls.csv, "-q"])
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._dir.cleanup()
+
+    def test_phi_loc_time_in_seconds_with_named_references(self):
+        fig = figure_of("plot_phi_loc_time", [self.obs])
+        ax_e, ax_p = fig.axes[:2]
+        self.assertEqual(ax_e.get_ylabel(), "time (s)")
+        self.assertLess(ax_p.get_ylim()[1], 0.01)  # 2000 steps of 1 us, not 2000
+        self.assertRegex(ax_e.get_xlabel(), r"^energy \((pJ|nJ|fJ|\u00b5J)\)$")
+        self.assertEqual(ax_e.xaxis.get_offset_text().get_text(), "")
+        texts = [t.get_text() for t in ax_p.texts]
+        self.assertIn("RCP 0.64", texts)
+        self.assertIn("fcc/hcp 0.74", texts)
+
+    def test_energy_in_scaled_units_without_offset(self):
+        fig = figure_of("plot_energy", [self.traj])
+        for ax in fig.axes:
+            self.assertEqual(ax.yaxis.get_offset_text().get_text(), "", ax.get_ylabel())
+            self.assertRegex(ax.get_ylabel(), r"\((pJ|nJ|fJ|\u00b5J|aJ)\)$")
+            top = max(np.abs(line.get_ydata()).max() for line in ax.get_lines())
+            self.assertTrue(1 <= top < 1000, (ax.get_ylabel(), top))
+
+    def test_snapshot_greys_out_particles_with_few_neighbours(self):
+        fig = figure_of("plot_snapshot", [self.csv, "--run", self.traj])
+        disks = fig.axes[0].collections[0]
+        colours = disks.get_facecolors()
+        data = np.genfromtxt(self.csv, delimiter=",", names=True)
+        few = data["Z"][np.argsort(-data["y"])] < 3
+        self.assertTrue(few.any() and (~few).any(), "the run should have both")
+        import matplotlib.colors
+        grey = matplotlib.colors.to_rgba("lightgrey")
+        np.testing.assert_allclose(colours[few], np.tile(grey, (few.sum(), 1)))
+        self.assertFalse(np.any(np.all(np.isclose(colours[~few], grey), axis=1)))
+
+    def test_gr_marks_the_plateau_of_the_z_profile(self):
+        fig = figure_of("plot_gr", [self.obs])
+        labels = [line.get_label() for line in fig.axes[0].get_lines()]
+        self.assertTrue(any("n(z)" in label for label in labels), labels)
+
+
+if __name__ == "__main__":
+    unittest.main()
