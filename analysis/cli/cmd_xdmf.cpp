@@ -43,12 +43,15 @@ void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
   const std::string ref =
       std::filesystem::absolute(o.particles).lexically_relative(std::filesystem::absolute(xdmf_path).parent_path())
           .generic_string();
+  // SI unless the trajectory's lengths have no unit (reduced units stay so).
+  const bool si = !xdmf::stored_length_unit(input.path()).empty();
+  const std::string metre = si ? "m" : "1", metre_per_second = si ? "m s-1" : "1";
   io::ResultsFile out(o.particles);
   out.attribute("/", "source", input.path());
-  out.attribute("/", "length_unit", std::string("m"));
+  out.attribute("/", "length_unit", si ? std::string("m") : std::string("reduced"));
   xdmf::Series s;
   s.n = input.reader().n_particles();
-  s.length_unit = "m";
+  s.length_unit = si ? "m" : "reduced";
   s.info = {{"source", std::filesystem::path(input.path()).filename().string()}, {"writer", "granvdw-analyze"}};
   const bool with_velocity = input.reader().has_velocities();
   const auto n = static_cast<unsigned long long>(s.n);
@@ -73,7 +76,7 @@ void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
       xyz[3 * i + 1] = frame.y[i];
       xyz[3 * i + 2] = frame.z[i];
     }
-    out.write(g + "/position", std::span<const double>(xyz), "m", "positions (x, y wrapped)", {n, 3});
+    out.write(g + "/position", std::span<const double>(xyz), metre, "positions (x, y wrapped)", {n, 3});
     f.positions = {ref, g + "/position", {n, 3}, -1, false, 8};
     if (with_velocity) {
       std::vector<double> vx, vy, vz;
@@ -83,7 +86,7 @@ void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
         xyz[3 * i + 1] = vy[i];
         xyz[3 * i + 2] = vz[i];
       }
-      out.write(g + "/velocity", std::span<const double>(xyz), "m s-1", "velocities", {n, 3});
+      out.write(g + "/velocity", std::span<const double>(xyz), metre_per_second, "velocities", {n, 3});
       f.attributes.push_back({"velocity", {ref, g + "/velocity", {n, 3}, -1, false, 8}, true});
     }
     for (const ParticleField& field : fields) {
@@ -95,7 +98,8 @@ void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
       } else {
         std::vector<double> v(frame.size());
         for (std::size_t i = 0; i < frame.size(); ++i) v[i] = field.value(frame, analysis, i);
-        out.write(path, std::span<const double>(v), field.unit, field.description);
+        const std::string unit = !si && std::string(field.unit) == "m3" ? "1" : field.unit;
+        out.write(path, std::span<const double>(v), unit, field.description);
       }
       f.attributes.push_back({name, {ref, path, {n}, -1, field.integer, 8}, false});
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "granvdw/xdmf_writer.hpp"
 #include "io/extended_xyz.hpp"
 #include "io/number_format.hpp"
 #include "io/text_writer.hpp"
@@ -35,6 +36,8 @@ void run_xyz(const XyzOptions& o) {
   for (const ParticleField& f : fields.subspan(3)) properties.push_back({io::xyz_name(f.name), f.integer ? 'I' : 'R'});
   properties.push_back({"radius", 'R'});
   const std::string radius = number(input.diameter() / 2);
+  // Lengths without a unit in the file stay in that unit (reduced).
+  const std::string units = xdmf::stored_length_unit(input.path()).empty() ? "reduced" : "SI";
 
   io::TextWriter xyz(o.output, ' ');
   xyz.set_columns(fields.size() + 3);  // species and id before, radius after
@@ -44,7 +47,7 @@ void run_xyz(const XyzOptions& o) {
                                       {{"frame", std::to_string(index)},
                                        {"step", std::to_string(frame.step)},
                                        {"Time", number(frame.time)},
-                                       {"units", "SI"}}));
+                                       {"units", units}}));
     for (std::size_t i = 0; i < frame.size(); ++i) {
       xyz.text(io::kXyzSpecies);
       for (const ParticleField& f : fields.first(3)) xyz.real(f.value(frame, analysis, i));

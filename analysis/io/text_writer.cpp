@@ -1,6 +1,7 @@
 #include "io/text_writer.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 #include "granvdw/error.hpp"
@@ -41,6 +42,10 @@ void TextWriter::line(std::string_view text) {
 
 void TextWriter::real(double v) {
   separate();
+  // A missing number is an empty field in every CSV (docs/analysis.md, the
+  // phase table and the sweep's rows alike); whitespace-separated files
+  // (extended XYZ) cannot hold an empty field and keep "nan".
+  if (std::isnan(v) && separator_ == ',') return;
   append_real(buffer_, v);
 }
 

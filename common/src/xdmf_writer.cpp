@@ -202,6 +202,7 @@ Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_p
     h5::Id d = h5::open_dataset(file, pos, h5_path);
     if (h5::has_attr(d, "unit")) s.length_unit = h5::read_attr_string(d, "unit");
     scale = unit_scale(s.length_unit, h5_path + ": " + pos);
+    if (s.length_unit.empty()) s.length_unit = "reduced";
   }
   const DatasetInfo p = inspect(file, pos, h5_path);
   bool with_velocity = reader.has_velocities();
@@ -235,6 +236,15 @@ Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_p
     s.frames.push_back(std::move(f));
   }
   return s;
+}
+
+std::string stored_length_unit(const std::string& h5_path) {
+  h5::silence_errors();
+  h5::Id file(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid()) file = h5::Id(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT));
+  if (!file.valid()) fail(h5_path, "cannot open HDF5 file");
+  h5::Id d = h5::open_dataset(file, "/particles/all/position/value", h5_path);
+  return h5::has_attr(d, "unit") ? h5::read_attr_string(d, "unit") : std::string();
 }
 
 std::string path_beside(const std::string& h5_path) {

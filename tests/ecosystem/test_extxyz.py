@@ -66,6 +66,39 @@ class AseReadsExtendedXyz(TempDirTest):
                 np.testing.assert_allclose(got, rows[column], rtol=1e-12, err_msg=name)
         self.assertNotIn("Z", frames[0].arrays)
 
+    def test_reduced_units_are_not_called_si(self):
+        import ase.io
+        src = self.path("reduced.h5")
+        rng = np.random.default_rng(3)
+        pos = rng.uniform(0.5, 9.5, (60, 3))
+        with h5py.File(src, "w") as f:  # no unit attributes anywhere: reduced units
+            f.create_group("h5md").attrs["version"] = np.array([1, 1], dtype="i4")
+            box = f.create_group("particles/all/box")
+            box.attrs["dimension"] = 3
+            box.attrs["boundary"] = np.array([b"periodic", b"periodic", b"none"], dtype="S8")
+            box.create_dataset("edges", data=np.array([10.0, 10.0, 10.0]))
+            g = f.create_group("particles/all/position")
+            g.create_dataset("step", data=np.array([0], dtype="i8"))
+            g.create_dataset("time", data=np.array([0.0]))
+            g.create_dataset("value", data=pos[None])
+        xyz = self.path("reduced.xyz")
+        analyze(["xyz", src, "--diameter", "1", "-o", xyz, "-q"])
+        atoms = ase.io.read(xyz, format="extxyz")
+        self.assertEqual(atoms.info["units"], "reduced")
+        np.testing.assert_allclose(atoms.positions, pos, rtol=1e-12)
+        analyze(["xyz", self.write_si_copy(src, pos), "--diameter", "1um", "-o", xyz, "-q"])
+        self.assertEqual(ase.io.read(xyz, format="extxyz").info["units"], "SI")
+
+    def write_si_copy(self, src, pos):
+        """The same file with its lengths in um."""
+        out = self.path("si.h5")
+        with h5py.File(src, "r") as a, h5py.File(out, "w") as b:
+            for k in a:
+                a.copy(k, b)
+            b["particles/all/position/value"].attrs["unit"] = np.bytes_("um")
+            b["particles/all/box/edges"].attrs["unit"] = np.bytes_("um")
+        return out
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -58,6 +58,10 @@ void write(const std::string& path, const Series& series);
 // stored at the same steps) velocities read in place from the file.
 Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_path);
 
+// The `unit` attribute of the positions of an H5MD file, "" when they have
+// none (reduced units: the analysis then works in the file's own unit).
+std::string stored_length_unit(const std::string& h5_path);
+
 // RUN.h5 -> RUN.xdmf (the extension replaced, any other appended).
 std::string path_beside(const std::string& h5_path);
 

@@ -69,7 +69,8 @@ TEST(Csv, TablesRoundTripExactly) {
   b.add("p", "1", "").values = {std::nan(""), -0.0};
   const std::string path = temp_path("granvdw_table.csv");
   write_csv(path, {&a, &b});
-  EXPECT_EQ(slurp(path), "step,v,p\n0,0.3333333333333333,nan\n5000,8.273758947420406e-13,-0\n");
+  // A missing value is an empty field, as in every CSV of the project.
+  EXPECT_EQ(slurp(path), "step,v,p\n0,0.3333333333333333,\n5000,8.273758947420406e-13,-0\n");
   EXPECT_EQ(std::stod("0.3333333333333333"), 1.0 / 3);
   std::filesystem::remove(path);
 }
