@@ -39,7 +39,7 @@ def main():
         rows = list(csv.DictReader(f))
     if not rows:
         raise SystemExit("%s: no rows" % a.table)
-    chosen = {"eps": a.eps, "H": a.hamaker, "g": a.gravity}
+    chosen = {"eps": a.eps, "hamaker": a.hamaker, "g": a.gravity}
     for key in chosen:
         if chosen[key] is None:
             chosen[key] = most_common(rows, key)
@@ -77,8 +77,8 @@ def main():
     ax.set_xlabel("A / d")
     ax.set_ylabel(r"$\bar\phi$")
     title = "eps = %s" % chosen["eps"]
-    if chosen["H"]:
-        title += ", H = %s J" % chosen["H"]
+    if chosen["hamaker"]:
+        title += ", Hamaker %s J" % chosen["hamaker"]
     if chosen["g"] not in ("", "0"):
         title += ", g = %s m/s$^2$" % chosen["g"]
     ax.set_title(title)

@@ -8,7 +8,7 @@ The sweep file (TOML) names the base configuration and the grid:
     amplitude = [0.3, 0.5]           # A/d           -> drive.amplitude
     filling_fraction = [0.1, 0.16]   # phi           -> system.filling_fraction
     restitution = [0.9]              # eps           -> contact.restitution  (optional)
-    hamaker = [8e-20]                # H in J        -> vdw.hamaker          (optional)
+    hamaker = [8e-20]                # Hamaker constant in J -> vdw.hamaker          (optional)
     gravity = [0.0]                  # g in m/s^2    -> gravity.g            (optional)
     seeds = [1]                      #               -> init.seed            (default [1])
     protocols = ["random", "anneal"] # random | anneal | swap
@@ -65,7 +65,7 @@ class Point:
 
     def meta(self):
         """Table columns of this point, for a row of a failed run."""
-        names = {"amplitude": "A_d", "filling_fraction": "phi", "restitution": "eps", "hamaker": "H",
+        names = {"amplitude": "A_d", "filling_fraction": "phi", "restitution": "eps", "hamaker": "hamaker",
                  "gravity": "g", "seed": "seed"}
         return ["%s=%s" % (names[k], v) for k, v in self.values.items()]
 

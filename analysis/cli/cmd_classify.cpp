@@ -122,7 +122,7 @@ std::string json_report(const RunClassifier& run, const std::string& protocol, c
   real("A_d", p.amplitude_d);
   real("phi", p.filling_fraction);
   real("eps", p.restitution);
-  real("H", p.hamaker);
+  real("hamaker", p.hamaker);
   real("g", p.gravity);
   j.key("seed");
   j.value(p.seed);

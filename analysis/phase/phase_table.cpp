@@ -18,7 +18,7 @@ namespace granvdw {
 namespace {
 
 const std::vector<std::string> kColumns = {
-    "path", "A_d", "phi", "eps", "H", "g", "seed", "protocol", "N",
+    "path", "A_d", "phi", "eps", "hamaker", "g", "seed", "protocol", "N",
     "label", "margin", "nearest", "metastable", "steady", "steady_step", "frames", "first_step", "last_step",
     "gas_fraction", "dense_fraction", "phi_pmax", "crystalline_fraction", "fcc_fraction", "hcp_fraction",
     "z_gas", "z_dense", "z_mean", "x_amplitude", "x_mode", "largest_aggregate", "largest_solid_cluster",
@@ -26,7 +26,7 @@ const std::vector<std::string> kColumns = {
 
 // What the Markdown table shows, with its heading.
 const std::vector<std::pair<const char*, const char*>> kMarkdown = {
-    {"A_d", "A/d"}, {"phi", "phi"}, {"eps", "eps"}, {"H", "H (J)"}, {"g", "g"}, {"seed", "seed"},
+    {"A_d", "A/d"}, {"phi", "phi"}, {"eps", "eps"}, {"hamaker", "hamaker (J)"}, {"g", "g"}, {"seed", "seed"},
     {"protocol", "protocol"}, {"label", "label"}, {"margin", "margin"}, {"metastable", "metastable"},
     {"steady", "steady"}, {"gas_fraction", "gas"}, {"phi_pmax", "phi_pmax"},
     {"crystalline_fraction", "crystalline"}, {"fcc_fraction", "fcc"}, {"z_gas", "Z gas"},
@@ -88,7 +88,7 @@ std::vector<std::string> split_csv(const std::string& line, const std::string& w
 // Sort key of a row; missing numbers sort last.
 std::vector<double> sort_key(const PhaseTable::Row& r) {
   std::vector<double> k;
-  for (const char* c : {"eps", "H", "g", "phi", "A_d", "seed"}) {
+  for (const char* c : {"eps", "hamaker", "g", "phi", "A_d", "seed"}) {
     const double v = parse(r[PhaseTable::column(c)]);
     k.push_back(std::isnan(v) ? INFINITY : v);
   }
@@ -101,7 +101,7 @@ std::string markdown_cell(const std::string& name, const std::string& value) {
       std::isnan(v))
     return value;
   char buf[32];
-  std::snprintf(buf, sizeof buf, name == "H" ? "%.2g" : "%.3g", v);
+  std::snprintf(buf, sizeof buf, name == "hamaker" ? "%.2g" : "%.3g", v);
   return buf;
 }
 
@@ -126,7 +126,7 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol) {
   set("A_d", number(p.amplitude_d));
   set("phi", number(p.filling_fraction));
   set("eps", number(p.restitution));
-  set("H", number(p.hamaker));
+  set("hamaker", number(p.hamaker));
   set("g", number(p.gravity));
   set("seed", p.seed >= 0 ? integer(p.seed) : "");
   set("protocol", protocol.empty() ? p.init_mode : protocol);
@@ -168,7 +168,8 @@ void PhaseTable::read_csv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) fail(path, "empty file, expected a header line");
   std::vector<std::size_t> where;
-  for (const std::string& name : split_csv(line, path + ":1")) {
+  for (std::string name : split_csv(line, path + ":1")) {
+    if (name == "H") name = "hamaker";  // the column's name in tables written before
     if (std::find(kColumns.begin(), kColumns.end(), name) == kColumns.end())
       fail(path + ":1", "unknown column \"" + name + "\"");
     where.push_back(column(name));
@@ -194,7 +195,7 @@ void PhaseTable::finish() {
   const std::size_t label = column("label"), meta = column("metastable");
   const auto point = [&](const Row& r) {
     std::vector<std::string> k;
-    for (const char* c : {"A_d", "phi", "eps", "H", "g", "seed"}) k.push_back(r[column(c)]);
+    for (const char* c : {"A_d", "phi", "eps", "hamaker", "g", "seed"}) k.push_back(r[column(c)]);
     return k;
   };
   std::map<std::vector<std::string>, std::pair<std::set<std::string>, std::set<std::string>>> groups;
@@ -256,7 +257,7 @@ std::vector<PhaseTable::Boundary> PhaseTable::rcp_pc_boundary() const {
   for (const Row& r : rows_) {
     const std::string& l = r[column("label")];
     if ((l != "RCP-G" && l != "PC-G") || r[column("metastable")] == "yes") continue;
-    const Key k{parse(r[column("eps")]), parse(r[column("phi")]), parse(r[column("H")]), parse(r[column("g")])};
+    const Key k{parse(r[column("eps")]), parse(r[column("phi")]), parse(r[column("hamaker")]), parse(r[column("g")])};
     const double a = parse(r[column("A_d")]);
     if (std::isnan(a) || std::isnan(std::get<0>(k))) continue;
     (l == "RCP-G" ? groups[k].first : groups[k].second).push_back(a);

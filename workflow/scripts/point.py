@@ -71,7 +71,7 @@ def simulate(a):
 
 def failed_row(a, reason):
     meta = dict(kv.split("=", 1) for kv in a.meta)
-    columns = ["path", "A_d", "phi", "eps", "H", "g", "seed", "protocol", "label", "warnings"]
+    columns = ["path", "A_d", "phi", "eps", "hamaker", "g", "seed", "protocol", "label", "warnings"]
     row = dict(meta, path=a.run, protocol=a.protocol, label="failed", warnings=reason)
     with open(a.csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")

@@ -149,7 +149,7 @@ TEST(BoundaryFit, NeedsThreePoints) {
 
 // A sweep's rows: per point A/d, label by protocol.
 const char* kRows =
-    "A_d,phi,eps,H,g,seed,protocol,label,warnings\n"
+    "A_d,phi,eps,hamaker,g,seed,protocol,label,warnings\n"
     "0.35,0.16,0.9,8e-20,0,1,random,RCP-G,\n"
     "0.4,0.16,0.9,8e-20,0,1,random,RCP-G,\"not steady: potential energy still drifting, by 3%\"\n"
     "0.4,0.16,0.9,8e-20,0,1,anneal,PC-G,\n"
@@ -202,6 +202,22 @@ TEST(PhaseTable, MarksMetastablePointsAndFindsTheBoundary) {
   EXPECT_NE(text.find("| 0.4 | 0.16 | 0.9 | 8e-20 | 0 | 1 | anneal | PC-G |"), std::string::npos);
   EXPECT_NE(text.find("fit: none"), std::string::npos);
   for (const auto& p : {in, out, md}) std::filesystem::remove(p);
+}
+
+// The Hamaker constant's column is "hamaker" (H is the slab thickness in the
+// docs); tables written with the old name "H" still read.
+TEST(PhaseTable, HamakerColumnAndItsOldName) {
+  const std::string in = temp_path("old.csv"), out = temp_path("new.csv");
+  write_file(in, "A_d,phi,eps,H,g,seed,protocol,label\n0.4,0.16,0.9,8e-20,0,1,random,PC-G\n");
+  PhaseTable t;
+  t.read_csv(in);
+  t.finish();
+  EXPECT_EQ(t.get(0, "hamaker"), "8e-20");
+  t.write_csv(out);
+  const std::string header = read_file(out).substr(0, read_file(out).find('\n'));
+  EXPECT_NE(header.find(",hamaker,"), std::string::npos) << header;
+  EXPECT_EQ((header + ",").find(",H,"), std::string::npos) << header;
+  for (const auto& p : {in, out}) std::filesystem::remove(p);
 }
 
 TEST(PhaseTable, RejectsUnknownColumnsAndRaggedRows) {
