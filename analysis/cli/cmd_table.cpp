@@ -29,7 +29,7 @@ struct TableCommand {
   ClassifyCli classify;
 };
 
-// Fits the boundary of each (H, g) over all phi; the text for the Markdown
+// Fits the boundary of each (hamaker, g) over all phi; the text for the Markdown
 // file, and the points with their fit as CSV when `path` is given.
 std::string fit_boundaries(const PhaseTable& table, const std::string& path) {
   std::map<std::pair<double, double>, std::vector<PhaseTable::Boundary>> groups;
@@ -110,7 +110,7 @@ void run_table(const TableCommand& o) {
 void add_table_command(CLI::App& app) {
   auto o = std::make_shared<TableCommand>();
   CLI::App* cmd = app.add_subcommand(
-      "table", "phase-diagram table of many runs: one row each with A/d, phi, eps, H, g, seed, protocol, label, "
+      "table", "phase-diagram table of many runs: one row each with A/d, phi, eps, hamaker, g, seed, protocol, label, "
                "margin and evidence (CSV and Markdown); metastable points marked");
   cmd->add_option("inputs", o->inputs,
                   "H5MD runs (classified here) and/or tables written by table or classify --csv (merged)")
