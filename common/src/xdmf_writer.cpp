@@ -251,9 +251,24 @@ std::string path_beside(const std::string& h5_path) {
   return fs::path(h5_path).replace_extension(".xdmf").string();
 }
 
+namespace {
+
+// A run that writes no frames (output.snapshot_every = 0) has nothing to show.
+bool has_frames(const std::string& h5_path) {
+  h5::silence_errors();
+  h5::Id file(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (!file.valid() || !h5::exists(file, "particles/all/position/step")) return false;
+  h5::Id d(H5Dopen2(file, "particles/all/position/step", H5P_DEFAULT));
+  const auto dims = h5::shape(d);
+  return !dims.empty() && dims[0] > 0;
+}
+
+}  // namespace
+
 void refresh_beside(const std::string& h5_path) {
   const std::string out = path_beside(h5_path);
   try {
+    if (!has_frames(h5_path)) return;
     write(out, describe_trajectory(h5_path, out));
   } catch (const std::exception& e) {
     log::warn(std::string("no ParaView description written: ") + e.what());

@@ -113,6 +113,12 @@ class XdmfFiles(Trajectory):
             z = np.array(walls[k].find("Geometry/DataItem").text.split(), float).reshape(8, 3)[:, 2]
             np.testing.assert_allclose(z, np.repeat(self.walls[k], 4), atol=1e-15)
 
+    def test_no_frames_no_xdmf_and_no_warning(self):
+        out = self.path("noframes.h5")
+        p = sim(["-o", out], ["output.snapshot_every=0"])
+        self.assertFalse(os.path.exists(self.path("noframes.xdmf")))
+        self.assertNotIn("warning", p.stderr)
+
     def test_analyze_writes_xdmf_for_any_frames(self):
         out = self.path("sel.xdmf")
         analyze(["xdmf", self.run_h5, "--frames", "1::2", "-o", out, "-q"])
