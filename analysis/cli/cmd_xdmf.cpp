@@ -93,7 +93,8 @@ void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
       const std::string name = io::xyz_name(field.name), path = g + "/" + name;
       if (field.integer) {
         std::vector<std::int64_t> v(frame.size());
-        for (std::size_t i = 0; i < frame.size(); ++i) v[i] = static_cast<std::int64_t>(field.value(frame, analysis, i));
+        for (std::size_t i = 0; i < frame.size(); ++i)
+          v[i] = static_cast<std::int64_t>(field.value(frame, analysis, i));
         out.write(path, std::span<const std::int64_t>(v), field.unit, field.description);
       } else {
         std::vector<double> v(frame.size());
