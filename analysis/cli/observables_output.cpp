@@ -14,6 +14,7 @@
 
 #include "granvdw/error.hpp"
 #include "granvdw/version.hpp"
+#include "granvdw/xdmf_writer.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
 #include "io/table.hpp"
@@ -101,6 +102,8 @@ void write_profile(io::ResultsFile& out, const std::string& group, const Density
 void write_observables_hdf5(const std::string& path, const TrajectoryInput& input,
                             const TrajectoryObservables& obs) {
   io::ResultsFile out(path);
+  // Lengths without a unit in the trajectory are not metres: no SI labels then.
+  if (xdmf::stored_length_unit(input.path()).empty()) out.use_reduced_units();
   const AnalysisSettings& s = input.settings();
   out.attribute("/", "creator", std::string("granvdw-analyze ") + kVersion);
   out.attribute("/", "source", input.path());

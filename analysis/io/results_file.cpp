@@ -35,7 +35,7 @@ h5::Id ResultsFile::dataset(const std::string& name, hid_t file_type, const std:
                              : H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr));
   h5::Id d(H5Dcreate2(file_, name.c_str(), file_type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT));
   if (!d.valid()) fail(path_, "cannot create dataset " + name);
-  h5::write_attr(d, "unit", unit);
+  h5::write_attr(d, "unit", reduced_ ? std::string("1") : unit);
   h5::write_attr(d, "description", description);
   return d;
 }
@@ -73,6 +73,11 @@ void ResultsFile::write(const std::string& group, const Table& table) {
       write(name, std::span<const double>(c.values), c.unit, c.description);
     }
   }
+}
+
+void ResultsFile::use_reduced_units() {
+  reduced_ = true;
+  attribute("/", "units", std::string("reduced"));
 }
 
 void ResultsFile::attribute(const std::string& g, const std::string& name, const std::string& value) {

@@ -35,6 +35,10 @@ class ResultsFile {
   void attribute(const std::string& group, const std::string& name, double value);
   void attribute(const std::string& group, const std::string& name, std::int64_t value);
 
+  // For a trajectory whose lengths carry no unit (reduced units): every unit
+  // written from now on is "1", and the root says units = "reduced".
+  void use_reduced_units();
+
   void close();  // flushes; throws granvdw::Error on failure
 
  private:
@@ -44,6 +48,7 @@ class ResultsFile {
 
   std::string path_;
   h5::Id file_;
+  bool reduced_ = false;
 };
 
 }  // namespace granvdw::io

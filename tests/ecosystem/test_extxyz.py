@@ -67,6 +67,7 @@ class AseReadsExtendedXyz(TempDirTest):
         self.assertNotIn("Z", frames[0].arrays)
 
     def test_reduced_units_are_not_called_si(self):
+        """A file without length units: the outputs say reduced, not SI or m."""
         import ase.io
         src = self.path("reduced.h5")
         rng = np.random.default_rng(3)
@@ -86,8 +87,19 @@ class AseReadsExtendedXyz(TempDirTest):
         atoms = ase.io.read(xyz, format="extxyz")
         self.assertEqual(atoms.info["units"], "reduced")
         np.testing.assert_allclose(atoms.positions, pos, rtol=1e-12)
-        analyze(["xyz", self.write_si_copy(src, pos), "--diameter", "1um", "-o", xyz, "-q"])
+        obs = self.path("reduced_obs.h5")
+        analyze(["observables", src, "--diameter", "1", "-o", obs, "-q", "--rdf-max", "2"])
+        with h5py.File(obs, "r") as f:
+            self.assertEqual(f.attrs["units"], b"reduced")
+            for name in ("frames/wall_bottom", "rdf/r", "frames/time"):
+                self.assertEqual(f[name].attrs["unit"], b"1", name)
+        si = self.write_si_copy(src, pos)
+        analyze(["xyz", si, "--diameter", "1um", "-o", xyz, "-q"])
         self.assertEqual(ase.io.read(xyz, format="extxyz").info["units"], "SI")
+        analyze(["observables", si, "--diameter", "1um", "-o", obs, "-q", "--rdf-max", "2"])
+        with h5py.File(obs, "r") as f:
+            self.assertNotIn("units", f.attrs)
+            self.assertEqual(f["frames/wall_bottom"].attrs["unit"], b"m")
 
     def write_si_copy(self, src, pos):
         """The same file with its lengths in um."""
