@@ -139,7 +139,8 @@ if [[ -f $f ]]; then [[ $(cat "$f") == 0 ]] && echo "$id|COMPLETED" || echo "$id
         # srun -n1 --cpu-bind=q CMD..., as the job step runs its rule.
         script(os.path.join(self.fake, "srun"), 'while [[ $1 == -* ]]; do shift; done; exec "$@"\n')
         out = os.path.join(self.dir, "out")
-        env = dict(os.environ, PATH=self.fake + ":" + os.environ["PATH"], USER=os.environ.get("USER", "me"))
+        # CI=true: Snakemake checks the jobs every second, not every ten.
+        env = dict(os.environ, PATH=self.fake + ":" + os.environ["PATH"], USER=os.environ.get("USER", "me"), CI="true")
         p = subprocess.run(["snakemake", "-s", os.path.join(SOURCE, "workflow", "Snakefile"), "--directory", out,
                             "--config", f"sweep={sweep}", f"bin={BUILD}", "--profile",
                             os.path.join(SOURCE, "workflow", "profiles", "slurm-executor"), "-j", "2"],
