@@ -13,6 +13,7 @@
 #include "granvdw/log.hpp"
 #include "granvdw/version.hpp"
 #include "guard.hpp"
+#include "granvdw/xdmf_writer.hpp"
 #include "init.hpp"
 #include "output_lock.hpp"
 #include "progress.hpp"
@@ -262,6 +263,7 @@ int run(const RunOptions& opt) {
       what += "; the checkpoint " + ckpt_path + " of step " + std::to_string(ckpt_step) + " is kept";
     throw Error(what);
   }
+  xdmf::refresh_beside(opt.output);  // for ParaView, which reads no H5MD
   progress.finish();
   const double secs = progress.elapsed();
   char buf[256];

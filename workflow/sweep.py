@@ -8,7 +8,7 @@ The sweep file (TOML) names the base configuration and the grid:
     amplitude = [0.3, 0.5]           # A/d           -> drive.amplitude
     filling_fraction = [0.1, 0.16]   # phi           -> system.filling_fraction
     restitution = [0.9]              # eps           -> contact.restitution  (optional)
-    hamaker = [8e-20]                # H in J        -> vdw.hamaker          (optional)
+    hamaker = [8e-20]                # Hamaker constant in J -> vdw.hamaker          (optional)
     gravity = [0.0]                  # g in m/s^2    -> gravity.g            (optional)
     seeds = [1]                      #               -> init.seed            (default [1])
     protocols = ["random", "anneal"] # random | anneal | swap
@@ -19,10 +19,16 @@ The sweep file (TOML) names the base configuration and the grid:
     last = 5                         # frames pooled (classify --last)
     thresholds = "my.toml"           # optional, relative to the sweep file
     threshold = ["gas_min=0.03"]     # optional overrides
+    runtime = 30                     # minutes per classification (SLURM)
+    mem_mb = 2000                    # per classification (SLURM)
     [simulate]
     threads = 1                      # OpenMP threads per run
     runtime = 60                     # minutes per run (SLURM)
     mem_mb = 1000                    # per run (SLURM)
+    partition = "long"               # optional, SLURM partition of the runs
+    [slurm]                          # optional, for Snakemake's --slurm executor
+    account = "myproject"            # sbatch -A of every job
+    partition = "short"              # sbatch -p of every job without its own
 
     [anneal]
     require_steady = true            # the start must also have a steady energy (default)
@@ -72,7 +78,7 @@ class Point:
 
     def meta(self):
         """Table columns of this point, for a row of a failed run."""
-        names = {"amplitude": "A_d", "filling_fraction": "phi", "restitution": "eps", "hamaker": "H",
+        names = {"amplitude": "A_d", "filling_fraction": "phi", "restitution": "eps", "hamaker": "hamaker",
                  "gravity": "g", "seed": "seed"}
         return ["%s=%s" % (names[k], v) for k, v in self.values.items()]
 
@@ -99,7 +105,7 @@ class Sweep:
         with open(self.path, "rb") as f:
             data = tomllib.load(f)
         where = str(self.path)
-        known = {"name", "base", "grid", "runs", "classify", "simulate", "anneal"}
+        known = {"name", "base", "grid", "runs", "classify", "simulate", "anneal", "slurm"}
         unknown = set(data) - known
         if unknown:
             raise SweepError("%s: unknown keys %s" % (where, ", ".join(sorted(unknown))))
@@ -189,6 +195,17 @@ class Sweep:
 
     def require_steady(self):
         return bool(self.anneal.get("require_steady", True))
+    def slurm_resources(self, table):
+        """slurm_account and slurm_partition of the [slurm] table, the
+        partition overridden by the rule's own table; Snakemake's --slurm
+        executor passes them to sbatch (the cluster profile ignores them)."""
+        out = {}
+        if "account" in self.slurm:
+            out["slurm_account"] = str(self.slurm["account"])
+        partition = table.get("partition", self.slurm.get("partition"))
+        if partition is not None:
+            out["slurm_partition"] = str(partition)
+        return out
 
     def classify_args(self):
         args = ["--last", str(self.classify.get("last", 20))]

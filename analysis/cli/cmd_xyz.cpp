@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "granvdw/xdmf_writer.hpp"
 #include "io/extended_xyz.hpp"
 #include "io/number_format.hpp"
 #include "io/text_writer.hpp"
@@ -32,9 +33,11 @@ void run_xyz(const XyzOptions& o) {
   const auto fields = particle_fields();
   // pos takes x, y, z; radius lets OVITO draw the spheres at their size.
   std::vector<io::XyzProperty> properties{{"species", 'S'}, {"pos", 'R', 3}, {"id", 'I'}};
-  for (const ParticleField& f : fields.subspan(3)) properties.push_back({f.name, f.integer ? 'I' : 'R'});
+  for (const ParticleField& f : fields.subspan(3)) properties.push_back({io::xyz_name(f.name), f.integer ? 'I' : 'R'});
   properties.push_back({"radius", 'R'});
   const std::string radius = number(input.diameter() / 2);
+  // Lengths without a unit in the file stay in that unit (reduced).
+  const std::string units = xdmf::stored_length_unit(input.path()).empty() ? "reduced" : "SI";
 
   io::TextWriter xyz(o.output, ' ');
   xyz.set_columns(fields.size() + 3);  // species and id before, radius after
@@ -44,9 +47,9 @@ void run_xyz(const XyzOptions& o) {
                                       {{"frame", std::to_string(index)},
                                        {"step", std::to_string(frame.step)},
                                        {"Time", number(frame.time)},
-                                       {"units", "SI"}}));
+                                       {"units", units}}));
     for (std::size_t i = 0; i < frame.size(); ++i) {
-      xyz.text("P");
+      xyz.text(io::kXyzSpecies);
       for (const ParticleField& f : fields.first(3)) xyz.real(f.value(frame, analysis, i));
       xyz.integer(static_cast<std::int64_t>(i));
       for (const ParticleField& f : fields.subspan(3)) xyz.number(f.value(frame, analysis, i), f.integer);
