@@ -1,6 +1,7 @@
 add_library(granvdw_common
   src/config.cpp
   src/h5md_reader.cpp
+  src/h5md_units.cpp
   src/h5md_writer.cpp
   src/hdf5.cpp
   src/log.cpp

@@ -8,6 +8,7 @@
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
 #include "io/json_writer.hpp"
+#include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/classify_cli.hpp"
 #include "phase/phase_table.hpp"
@@ -204,6 +205,9 @@ void emit(const std::string& text, const std::string& path) {
 
 void run_classify(const ClassifyCommand& o) {
   const ClassifyOptions options = resolve(o.classify);
+  io::protect_input(o.input);
+  for (const std::string& out : {o.output, o.csv})
+    if (!out.empty()) io::refuse_input_as_output(out);
   RunClassifier run(options);
   run.compute(o.input);
   if (o.strict && run.steadiness().checked && !run.steadiness().steady)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "io/output_file.hpp"
 #include "observables_output.hpp"
 #include "options.hpp"
 #include "trajectory_input.hpp"
@@ -23,6 +24,7 @@ struct ObservablesOptions {
 
 void run_observables(const ObservablesOptions& o) {
   const TrajectoryInput input(o.input);
+  io::refuse_input_as_output(o.output);  // now, not after the analysis
   std::optional<TrajectoryObservables> obs;
   input.analyse([&](std::size_t index, const Frame& frame, const FrameAnalysis& analysis) {
     if (!obs) obs.emplace(o.settings, frame);

@@ -12,6 +12,7 @@
 #include "granvdw/config.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/params.hpp"
+#include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/energy_scale.hpp"
 
@@ -37,6 +38,7 @@ std::vector<double> parse_range(const std::string& spec, const std::string& wher
 }
 
 void run_predict(const PredictCommand& o) {
+  io::protect_input(o.config);
   const Config c = load_config(o.config, o.overrides);
   const Params p = derive(c);
   EnergyScaleMap map;

@@ -14,6 +14,7 @@
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
 #include "io/number_format.hpp"
+#include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/boundary_fit.hpp"
 #include "phase/classify_cli.hpp"
@@ -84,6 +85,11 @@ std::string fit_boundaries(const PhaseTable& table, const std::string& path) {
 
 void run_table(const TableCommand& o) {
   const ClassifyOptions options = resolve(o.classify);
+  const std::string md =
+      o.markdown.empty() ? std::filesystem::path(o.output).replace_extension(".md").string() : o.markdown;
+  for (const std::string& in : o.inputs) io::protect_input(in);
+  for (const std::string& out : {o.output, md, o.boundary})
+    if (!out.empty()) io::refuse_input_as_output(out);
   PhaseTable table;
   for (const std::string& in : o.inputs) {
     if (std::filesystem::path(in).extension() == ".csv") {
@@ -97,8 +103,6 @@ void run_table(const TableCommand& o) {
   }
   table.finish();
   table.write_csv(o.output);
-  const std::string md =
-      o.markdown.empty() ? std::filesystem::path(o.output).replace_extension(".md").string() : o.markdown;
   const std::string appendix = o.boundary.empty() ? std::string() : fit_boundaries(table, o.boundary);
   table.write_markdown(md, appendix);
   if (!appendix.empty()) std::fputs(appendix.c_str(), stdout);

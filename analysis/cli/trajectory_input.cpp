@@ -4,17 +4,26 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "frame_selection.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
+#include "io/output_file.hpp"
 #include "progress.hpp"
 
 namespace granvdw {
 namespace {
 
+// --diameter, when given: also the length unit of a file in reduced units.
+std::optional<double> diameter_option(const InputOptions& o) {
+  if (o.diameter.empty()) return std::nullopt;
+  return parse_length(o.diameter, "--diameter");
+}
+
 double settle_diameter(const H5mdReader& reader, const std::string& option) {
   const auto from_file = reader.diameter();
+  if (reader.reduced_units()) return parse_length(option, "--diameter");  // lengths are in diameters
   if (option.empty()) {
     if (!from_file)
       fail(reader.path(), "no /parameters/particles diameter in the file: give it with --diameter");
@@ -29,7 +38,9 @@ double settle_diameter(const H5mdReader& reader, const std::string& option) {
 
 }  // namespace
 
-TrajectoryInput::TrajectoryInput(const InputOptions& options) : options_(options), reader_(options.path) {
+TrajectoryInput::TrajectoryInput(const InputOptions& options)
+    : options_(options), reader_(options.path, "all", diameter_option(options)) {
+  io::protect_input(options.path);
   log::set_quiet(options.quiet);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   for (const std::string& w : reader_.warnings()) log::warn(w);

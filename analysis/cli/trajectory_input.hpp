@@ -1,8 +1,9 @@
 #pragma once
 // What every command starts from: the trajectory opened (its warnings, e.g.
 // a skipped truncated last frame, reported), the frames selected, the
-// diameter settled, the thread count applied; and the loop that loads and
-// analyses each selected frame in turn.
+// diameter settled (it is the length unit of a file in reduced units), the
+// thread count applied, the input protected from being overwritten by an
+// output; and the loop that loads and analyses each selected frame in turn.
 #include <cstddef>
 #include <functional>
 #include <string>

@@ -3,6 +3,7 @@
 target_sources(granvdw_analysis PRIVATE
   extended_xyz.cpp
   json_writer.cpp
+  output_file.cpp
   results_file.cpp
   table.cpp
   text_writer.cpp

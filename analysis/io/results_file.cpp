@@ -15,10 +15,10 @@ std::vector<hsize_t> checked_shape(std::vector<hsize_t> shape, std::size_t size,
 
 }  // namespace
 
-ResultsFile::ResultsFile(const std::string& path) : path_(path) {
+ResultsFile::ResultsFile(const std::string& path) : path_(path), output_(path) {
   h5::silence_errors();
-  file_ = h5::Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-  if (!file_.valid()) fail(path, "cannot create HDF5 file");
+  file_ = h5::Id(H5Fcreate(output_.temp().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (!file_.valid()) fail(path, "cannot create HDF5 file: " + h5::last_error());
 }
 
 h5::Id ResultsFile::group(const std::string& name) {
@@ -89,8 +89,9 @@ void ResultsFile::attribute(const std::string& g, const std::string& name, std::
 
 void ResultsFile::close() {
   if (!file_.valid()) return;
-  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail(path_, "cannot flush HDF5 file");
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail(path_, "cannot write HDF5 file: " + h5::last_error());
   file_ = h5::Id();
+  output_.commit();
 }
 
 }  // namespace granvdw::io

@@ -8,13 +8,15 @@
 #include <vector>
 
 #include "granvdw/hdf5.hpp"
+#include "io/output_file.hpp"
 #include "io/table.hpp"
 
 namespace granvdw::io {
 
 class ResultsFile {
  public:
-  // Creates or truncates `path`.
+  // Writes to a temporary file beside `path` (see OutputFile), renamed over
+  // it by close(); destroyed unclosed, `path` stays as it was.
   explicit ResultsFile(const std::string& path);
 
   const std::string& path() const { return path_; }
@@ -35,7 +37,7 @@ class ResultsFile {
   void attribute(const std::string& group, const std::string& name, double value);
   void attribute(const std::string& group, const std::string& name, std::int64_t value);
 
-  void close();  // flushes; throws granvdw::Error on failure
+  void close();  // flushes and renames over `path`; throws granvdw::Error on failure
 
  private:
   h5::Id dataset(const std::string& name, hid_t file_type, const std::vector<hsize_t>& shape,
@@ -43,6 +45,7 @@ class ResultsFile {
   h5::Id group(const std::string& name);
 
   std::string path_;
+  OutputFile output_;  // declared before file_: the file is closed before the temporary is removed
   h5::Id file_;
 };
 

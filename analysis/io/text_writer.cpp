@@ -11,9 +11,8 @@ namespace {
 constexpr std::size_t kBufferSize = 1 << 20;
 }
 
-TextWriter::TextWriter(const std::string& path, char separator) : path_(path), separator_(separator) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) fail(path, std::string("cannot create: ") + std::strerror(errno));
+TextWriter::TextWriter(const std::string& path, char separator)
+    : path_(path), separator_(separator), output_(path), file_(output_.open_stream()) {
   buffer_.reserve(kBufferSize + 4096);
 }
 
@@ -74,6 +73,7 @@ void TextWriter::close() {
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
   if (!written || !closed) fail(path_, std::string("write failed: ") + std::strerror(errno));
+  output_.commit();
 }
 
 }  // namespace granvdw::io

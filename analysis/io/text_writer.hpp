@@ -7,15 +7,18 @@
 #include <string>
 #include <string_view>
 
+#include "io/output_file.hpp"
+
 namespace granvdw::io {
 
 class TextWriter {
  public:
-  // Creates or truncates `path`; throws granvdw::Error naming it on failure.
+  // Writes to a temporary file beside `path` (see OutputFile); throws
+  // granvdw::Error naming `path` on failure.
   TextWriter(const std::string& path, char separator);
   TextWriter(const TextWriter&) = delete;
   TextWriter& operator=(const TextWriter&) = delete;
-  ~TextWriter();  // closes without reporting errors: call close() to see them
+  ~TextWriter();  // without close(): discards the output, `path` stays as it was
 
   const std::string& path() const { return path_; }
   // Every following row must have `n` fields; 0 lifts the check.
@@ -28,7 +31,8 @@ class TextWriter {
   void text(std::string_view v);
   void end_row();
 
-  // Flushes and closes; throws granvdw::Error when the data did not reach the file.
+  // Flushes, closes and renames over `path`; throws granvdw::Error when the
+  // data did not reach the file.
   void close();
 
  private:
@@ -37,6 +41,7 @@ class TextWriter {
 
   std::string path_;
   char separator_;
+  OutputFile output_;
   std::FILE* file_ = nullptr;
   std::string buffer_;
   std::size_t columns_ = 0, fields_ = 0;

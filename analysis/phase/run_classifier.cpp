@@ -20,10 +20,11 @@ std::optional<Series> potential_energy(const H5mdReader& r) {
   for (const char* part : {"elastic_energy", "vdw_energy", "gravity_energy"}) {
     if (!r.has_series(part)) continue;
     Series s = r.series(part);
+    if (s.width != 1) fail(r.path() + ": /observables/" + part, "must have one column, not " + std::to_string(s.width));
     if (!sum) {
       sum = std::move(s);
     } else {
-      if (s.step != sum->step) fail(r.path() + ": /observables/" + part, "sampled at other steps than the rest");
+      if (s.step != sum->step || s.value.size() != sum->value.size()) fail(r.path() + ": /observables/" + part, "sampled at other steps than the rest");
       for (std::size_t i = 0; i < s.value.size(); ++i) sum->value[i] += s.value[i];
     }
   }
@@ -34,6 +35,8 @@ Steadiness test_steadiness(const H5mdReader& r, const std::optional<Config>& con
   Steadiness out;
   std::vector<std::pair<const char*, Series>> series;
   if (r.has_series("kinetic_energy")) series.emplace_back("kinetic energy", r.series("kinetic_energy"));
+  if (!series.empty() && series.front().second.width != 1)
+    fail(r.path() + ": /observables/kinetic_energy", "must have one column");
   if (auto p = potential_energy(r)) series.emplace_back("potential energy", std::move(*p));
   if (series.empty()) return out;
   out.checked = true;
@@ -93,7 +96,7 @@ void RunClassifier::compute(const std::string& path) {
   warnings_.clear();
   frame_steps_.clear();
   parameters_ = {};
-  const H5mdReader reader(path);
+  const H5mdReader reader(path, "all", options_.diameter);  // the length unit of a file in reduced units
   warnings_ = reader.warnings();
   if (reader.n_frames() == 0) fail(path, "holds no complete frame");
 

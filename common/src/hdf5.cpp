@@ -122,45 +122,118 @@ void write_attr(hid_t obj, const std::string& name, const std::vector<int>& valu
 
 bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
 
-std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name) {
+namespace {
+
+std::string attr_where(const std::string& where, const std::string& name) {
+  return where.empty() ? "attribute " + name : where + " attribute " + name;
+}
+
+// Trailing padding of a fixed-length string (NUL or space, whatever the pad).
+std::string unpadded(const char* p, std::size_t len) {
+  std::string s(p, len);
+  const std::size_t nul = s.find('\0');
+  if (nul != std::string::npos) s.resize(nul);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name, const std::string& where) {
+  const std::string at = attr_where(where, name);
   Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
-  if (!a.valid()) fail(name, "cannot open attribute");
+  if (!a.valid()) fail(at, "cannot open");
   Id ft(H5Aget_type(a));
-  if (H5Tget_class(ft) != H5T_STRING) fail(name, "attribute is not a string");
+  if (H5Tget_class(ft) != H5T_STRING) fail(at, "is not a string");
   Id space(H5Aget_space(a));
-  const hssize_t n = std::max<hssize_t>(1, H5Sget_simple_extent_npoints(space));
+  if (H5Sget_simple_extent_type(space) == H5S_NULL) return {};
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n < 0) fail(at, "has an unreadable dataspace");
+  // The memory type keeps the file's character set (ASCII or UTF-8): HDF5
+  // refuses to convert between the two, and h5py writes UTF-8.
+  const H5T_cset_t cset = H5Tget_cset(ft);
   std::vector<std::string> out;
   if (H5Tis_variable_str(ft) > 0) {
     Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt, H5T_VARIABLE);
-    std::vector<char*> ptrs(n, nullptr);
-    H5Aread(a, mt, ptrs.data());
-    for (auto* p : ptrs) out.emplace_back(p ? p : "");
-    H5Dvlen_reclaim(mt, space, H5P_DEFAULT, ptrs.data());
+    H5Tset_cset(mt, cset);
+    std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
+    const herr_t status = H5Aread(a, mt, ptrs.data());
+    if (status >= 0)
+      for (auto* p : ptrs) out.emplace_back(p ? p : "");
+    if (status >= 0) H5Dvlen_reclaim(mt, space, H5P_DEFAULT, ptrs.data());
+    if (status < 0) fail(at, "cannot read: " + last_error());
   } else {
     const std::size_t len = H5Tget_size(ft);
-    std::string buf(len * n, '\0');
+    if (len == 0) fail(at, "has a string type of size 0");
+    std::string buf(len * static_cast<std::size_t>(n), '\0');
     Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt, len);
     H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop the last character
-    H5Aread(a, mt, buf.data());
-    for (hssize_t i = 0; i < n; ++i) {
-      std::string s = buf.substr(i * len, len);
-      s.erase(s.find_last_not_of(std::string("\0 ", 2)) + 1);
-      out.push_back(s);
-    }
+    H5Tset_cset(mt, cset);
+    if (!buf.empty() && H5Aread(a, mt, buf.data()) < 0) fail(at, "cannot read: " + last_error());
+    for (hssize_t i = 0; i < n; ++i) out.push_back(unpadded(buf.data() + i * len, len));
   }
   return out;
 }
 
-std::string read_attr_string(hid_t obj, const std::string& name) { return read_attr_strings(obj, name).at(0); }
+std::string read_attr_string(hid_t obj, const std::string& name, const std::string& where) {
+  auto v = read_attr_strings(obj, name, where);
+  if (v.size() != 1)
+    fail(attr_where(where, name), "holds " + std::to_string(v.size()) + " strings, expected one");
+  return v.front();
+}
 
-double read_attr_double(hid_t obj, const std::string& name) {
+double read_attr_double(hid_t obj, const std::string& name, const std::string& where) {
+  const std::string at = attr_where(where, name);
   Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
-  if (!a.valid()) fail(name, "cannot open attribute");
+  if (!a.valid()) fail(at, "cannot open");
+  Id ft(H5Aget_type(a));
+  const H5T_class_t c = H5Tget_class(ft);
+  if (c != H5T_FLOAT && c != H5T_INTEGER) fail(at, "is not numeric");
+  Id space(H5Aget_space(a));
+  if (H5Sget_simple_extent_npoints(space) != 1) fail(at, "is not a single number");
   double v = 0;
-  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail(name, "attribute is not numeric");
+  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail(at, "cannot read: " + last_error());
   return v;
+}
+
+namespace {
+herr_t collect_error(unsigned, const H5E_error2_t* e, void* data) {
+  auto* out = static_cast<std::vector<std::string>*>(data);
+  if (e->desc && *e->desc) out->emplace_back(e->desc);
+  return 0;
+}
+}  // namespace
+
+std::string last_error() {
+  std::vector<std::string> msgs;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, collect_error, &msgs);
+  // The innermost entry that carries a system error says why; else the
+  // innermost entry at all.
+  for (auto it = msgs.rbegin(); it != msgs.rend(); ++it)
+    if (it->find("errno") != std::string::npos) return *it;
+  return msgs.empty() ? std::string("no reason given by HDF5") : msgs.back();
+}
+
+void require_numeric(hid_t dset, const std::string& where) {
+  Id type(H5Dget_type(dset));
+  const H5T_class_t c = H5Tget_class(type);
+  if (c != H5T_FLOAT && c != H5T_INTEGER) fail(where, "is not a numeric dataset");
+  Id dcpl(H5Dget_create_plist(dset));
+  const int filters = dcpl.valid() ? H5Pget_nfilters(dcpl) : 0;
+  for (int k = 0; k < filters; ++k) {
+    unsigned flags = 0;
+    std::size_t nvalues = 0;
+    char name[128] = "";
+    const H5Z_filter_t id = H5Pget_filter2(dcpl, static_cast<unsigned>(k), &flags, &nvalues, nullptr,
+                                           sizeof name, name, nullptr);
+    if (id < 0) fail(where, "has an unreadable filter pipeline");
+    if (H5Zfilter_avail(id) <= 0)
+      fail(where, "is compressed with HDF5 filter " + std::to_string(id) + (*name ? std::string(" (") + name + ")" : "") +
+                      ", which this HDF5 library does not have; rewrite the file without it (e.g. h5repack -f NONE "
+                      "in.h5 out.h5, run where the filter is installed) or with gzip");
+  }
 }
 
 std::vector<hsize_t> shape(hid_t dset) {
@@ -181,23 +254,26 @@ void write_string_dataset(hid_t loc, const std::string& name, const std::string&
 
 std::string read_string_dataset(hid_t loc, const std::string& name, const std::string& file) {
   Id d = open_dataset(loc, name, file);
+  const std::string where = file + ": " + name;
   Id ft(H5Dget_type(d));
-  if (H5Tget_class(ft) != H5T_STRING) fail(file, name + " is not a string dataset");
+  if (H5Tget_class(ft) != H5T_STRING) fail(where, "is not a string dataset");
+  Id space(H5Dget_space(d));
+  if (H5Sget_simple_extent_npoints(space) != 1) fail(where, "must hold exactly one string");
+  Id mt(H5Tcopy(H5T_C_S1));
+  H5Tset_cset(mt, H5Tget_cset(ft));  // as in read_attr_strings: no ASCII <-> UTF-8 conversion
   if (H5Tis_variable_str(ft) > 0) {
-    Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt, H5T_VARIABLE);
     char* p = nullptr;
-    H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p);
+    if (H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p) < 0) fail(where, "cannot read: " + last_error());
     std::string s = p ? p : "";
-    Id space(H5Dget_space(d));
     H5Dvlen_reclaim(mt, space, H5P_DEFAULT, &p);
     return s;
   }
   std::string buf(H5Tget_size(ft), '\0');
-  Id mt(H5Tcopy(H5T_C_S1));
+  if (buf.empty()) return buf;
   H5Tset_size(mt, buf.size());
   H5Tset_strpad(mt, H5T_STR_NULLPAD);
-  H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data());
+  if (H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0) fail(where, "cannot read: " + last_error());
   buf.erase(buf.find_last_not_of('\0') + 1);
   return buf;
 }
@@ -212,11 +288,12 @@ void write_array(hid_t loc, const std::string& name, const std::vector<double>& 
 
 std::vector<double> read_array(hid_t loc, const std::string& name, const std::string& file) {
   Id d = open_dataset(loc, name, file);
+  require_numeric(d, file + ": " + name);
   hsize_t n = 1;
   for (auto e : shape(d)) n *= e;
   std::vector<double> v(n);
   if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    fail(file, "cannot read " + name);
+    fail(file, "cannot read " + name + ": " + last_error());
   return v;
 }
 
@@ -230,6 +307,7 @@ void write_array(hid_t loc, const std::string& name, const std::vector<std::uint
 
 std::vector<std::uint32_t> read_array_u32(hid_t loc, const std::string& name, const std::string& file) {
   Id d = open_dataset(loc, name, file);
+  require_numeric(d, file + ": " + name);
   hsize_t n = 1;
   for (auto e : shape(d)) n *= e;
   std::vector<std::uint32_t> v(n);

@@ -1,26 +1,33 @@
 #pragma once
 // Reads particle frames from any H5MD 1.1 file (ours or another program's).
-// Errors name the file, the dataset and the frame at fault.
+// Errors name the file, the dataset and the frame at fault; what it cannot
+// analyse (a periodic or triclinic box, an unknown unit, a missing filter, a
+// wrong shape) is refused with the reason.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "granvdw/box.hpp"
+#include "granvdw/h5md_units.hpp"
 #include "granvdw/hdf5.hpp"
 
 namespace granvdw {
 
 struct Series {
   std::vector<std::int64_t> step;
-  std::vector<double> time;
+  std::vector<double> time;   // s when the file gives a time unit
   std::vector<double> value;  // rows x width, row-major
   int width = 1;
 };
 
 class H5mdReader {
  public:
-  explicit H5mdReader(const std::string& path, const std::string& group = "all");
+  // `length_unit`: metres per length of a file whose positions carry no unit
+  // (reduced units, lengths in particle diameters); such a file is refused
+  // without it. Files with a length unit ignore it.
+  explicit H5mdReader(const std::string& path, const std::string& group = "all",
+                      std::optional<double> length_unit = {});
 
   const std::string& path() const { return path_; }
   std::size_t n_particles() const { return n_; }
@@ -30,34 +37,48 @@ class H5mdReader {
   std::int64_t step(std::size_t frame) const { return steps_.at(frame); }
   double time(std::size_t frame) const { return times_.at(frame); }
   bool has_velocities() const { return has_velocity_; }
+  bool reduced_units() const { return reduced_; }  // lengths were given in units of `length_unit`
 
   // Positions in metres; throws on NaN or a particle outside the walls.
   void positions(std::size_t frame, std::vector<double>& x, std::vector<double>& y,
                  std::vector<double>& z) const;
   void velocities(std::size_t frame, std::vector<double>& vx, std::vector<double>& vy,
-                  std::vector<double>& vz) const;
-  // Periodic edges and the wall planes at that frame: /observables/
-  // wall_position when present, else the box faces in z.
+                  std::vector<double>& vz) const;  // m/s
+  // Periodic edges (of that frame when the box is time-dependent) and the
+  // wall planes at that frame: /observables/wall_position when present, else
+  // the box faces in z.
   Box box(std::size_t frame) const;
   bool has_walls() const { return !wall_steps_.empty(); }
 
-  std::optional<double> diameter() const { return diameter_; }  // from /parameters
+  std::optional<double> diameter() const { return diameter_; }  // from /parameters, m
   std::optional<std::string> config_text() const { return config_; }
   bool has_series(const std::string& name) const;
   Series series(const std::string& name) const;
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  void open_file();
+  void read_units(hid_t position_value, std::optional<double> length_unit);
+  void read_velocity();
+  void read_box();
+  void read_walls();
+  void drop_unwritten_last_frame();
   void read_frame(const std::string& element, std::size_t frame, std::vector<double>& a,
                   std::vector<double>& b, std::vector<double>& c) const;
-  std::string path_, group_;
+  // Length factor of a dataset: its own unit, else that of the positions.
+  double length_factor(hid_t dataset, const std::string& object) const;
+
+  std::string path_, group_, base_;
   h5::Id file_;
   std::size_t n_ = 0;
   std::vector<std::int64_t> steps_;
   std::vector<double> times_;
-  bool has_velocity_ = false;
+  bool has_velocity_ = false, reduced_ = false;
   double length_scale_ = 1, velocity_scale_ = 1;
-  double edges_[3] = {0, 0, 0};
+  // Box edges, one row of 3 per entry of edge_steps_ (one row, no steps,
+  // for a fixed box).
+  std::vector<std::int64_t> edge_steps_;
+  std::vector<double> edges_;
   double z_origin_ = 0;
   std::vector<std::int64_t> wall_steps_;
   std::vector<double> walls_;
@@ -65,9 +86,5 @@ class H5mdReader {
   std::optional<std::string> config_;
   std::vector<std::string> warnings_;
 };
-
-// Factor to SI for an H5MD unit string ("m", "nm", "um", "mm", "cm", "m s-1",
-// ...); 1 for an absent unit (reduced units stay as they are).
-double unit_scale(const std::string& unit, const std::string& where);
 
 }  // namespace granvdw

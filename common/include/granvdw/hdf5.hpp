@@ -42,9 +42,20 @@ void write_attr(hid_t obj, const std::string& name, double value);
 void write_attr(hid_t obj, const std::string& name, std::int64_t value);
 void write_attr(hid_t obj, const std::string& name, const std::vector<int>& values);
 bool has_attr(hid_t obj, const std::string& name);
-std::string read_attr_string(hid_t obj, const std::string& name);  // fixed or variable length
-std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name);
-double read_attr_double(hid_t obj, const std::string& name);
+// Strings as HDF5 stores them: fixed or variable length, ASCII or UTF-8,
+// scalar or array (a null dataspace gives none). Errors name `where` (the
+// file and object holding the attribute) and the attribute.
+std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name, const std::string& where = {});
+std::string read_attr_string(hid_t obj, const std::string& name, const std::string& where = {});  // exactly one
+double read_attr_double(hid_t obj, const std::string& name, const std::string& where = {});
+
+// The reason of the last failed HDF5 call from its error stack (the entry
+// with a system errno when there is one), e.g. "unable to lock file, errno =
+// 11, ...".
+std::string last_error();
+// Throws naming `where` unless the dataset holds numbers and every filter of
+// its pipeline (compression) is available in this HDF5 library.
+void require_numeric(hid_t dset, const std::string& where);
 
 std::vector<hsize_t> shape(hid_t dset);
 

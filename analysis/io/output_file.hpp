@@ -1,0 +1,40 @@
+#pragma once
+// Every output of granvdw-analyze is written under a temporary name in its
+// own directory and renamed over the target only when complete, so a failed
+// or interrupted run leaves the previous output as it was; and no output may
+// replace one of the command's inputs (a trajectory given as -o by mistake).
+#include <cstdio>
+#include <string>
+
+namespace granvdw::io {
+
+// Marks `path` as an input of the running command: no OutputFile may
+// replace it (compared as files, so links and other spellings count).
+void protect_input(const std::string& path);
+// Throws granvdw::Error naming `output` and the input it is.
+void refuse_input_as_output(const std::string& output);
+
+class OutputFile {
+ public:
+  // Creates the (empty) temporary file; throws with the reason when the
+  // target is an input or its directory does not take files.
+  explicit OutputFile(std::string path);
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  ~OutputFile();  // removes the temporary file unless committed
+
+  const std::string& path() const { return path_; }
+  const std::string& temp() const { return temp_; }
+  std::FILE* open_stream();  // the temporary file for writing, once
+
+  // Renames the finished temporary file over the target (which must be
+  // closed by then); throws with the reason on failure.
+  void commit();
+
+ private:
+  std::string path_, temp_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+}  // namespace granvdw::io
