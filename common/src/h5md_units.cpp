@@ -49,7 +49,7 @@ Unit parse_unit(const std::string& text, const std::string& what) {
   if (first == std::string::npos || text.substr(first, text.find_last_not_of(' ') + 1 - first) == "1") return u;
   std::size_t i = first;
   int sign = 1;  // -1 after the '/'
-  bool any = false;
+  bool any = false, below = false;  // a symbol at all; one after the '/'
   while (i < text.size()) {
     const char c = text[i];
     if (c == ' ' || c == '*' || c == '.') {
@@ -86,9 +86,10 @@ Unit parse_unit(const std::string& text, const std::string& what) {
     u.length += it->second.length * power;
     u.time += it->second.time * power;
     any = true;
+    below = sign < 0;
     i = j;
   }
-  if (sign < 0 && !any) return bad("nothing after '/'");
+  if (sign < 0 && !below) return bad("nothing after '/'");
   return u;
 }
 

@@ -124,8 +124,8 @@ bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c
 
 namespace {
 
-std::string attr_where(const std::string& where, const std::string& name) {
-  return where.empty() ? "attribute " + name : where + " attribute " + name;
+[[noreturn]] void attr_fail(const std::string& where, const std::string& name, const std::string& what) {
+  fail(where.empty() ? std::string("HDF5") : where, "attribute '" + name + "' " + what);
 }
 
 // Trailing padding of a fixed-length string (NUL or space, whatever the pad).
@@ -140,15 +140,14 @@ std::string unpadded(const char* p, std::size_t len) {
 }  // namespace
 
 std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name, const std::string& where) {
-  const std::string at = attr_where(where, name);
   Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
-  if (!a.valid()) fail(at, "cannot open");
+  if (!a.valid()) attr_fail(where, name, "cannot be opened: " + last_error());
   Id ft(H5Aget_type(a));
-  if (H5Tget_class(ft) != H5T_STRING) fail(at, "is not a string");
+  if (H5Tget_class(ft) != H5T_STRING) attr_fail(where, name, "is not a string");
   Id space(H5Aget_space(a));
   if (H5Sget_simple_extent_type(space) == H5S_NULL) return {};
   const hssize_t n = H5Sget_simple_extent_npoints(space);
-  if (n < 0) fail(at, "has an unreadable dataspace");
+  if (n < 0) attr_fail(where, name, "has an unreadable dataspace");
   // The memory type keeps the file's character set (ASCII or UTF-8): HDF5
   // refuses to convert between the two, and h5py writes UTF-8.
   const H5T_cset_t cset = H5Tget_cset(ft);
@@ -162,16 +161,16 @@ std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name, c
     if (status >= 0)
       for (auto* p : ptrs) out.emplace_back(p ? p : "");
     if (status >= 0) H5Dvlen_reclaim(mt, space, H5P_DEFAULT, ptrs.data());
-    if (status < 0) fail(at, "cannot read: " + last_error());
+    if (status < 0) attr_fail(where, name, "cannot be read: " + last_error());
   } else {
     const std::size_t len = H5Tget_size(ft);
-    if (len == 0) fail(at, "has a string type of size 0");
+    if (len == 0) attr_fail(where, name, "has a string type of size 0");
     std::string buf(len * static_cast<std::size_t>(n), '\0');
     Id mt(H5Tcopy(H5T_C_S1));
     H5Tset_size(mt, len);
     H5Tset_strpad(mt, H5T_STR_NULLPAD);  // NULLTERM would drop the last character
     H5Tset_cset(mt, cset);
-    if (!buf.empty() && H5Aread(a, mt, buf.data()) < 0) fail(at, "cannot read: " + last_error());
+    if (!buf.empty() && H5Aread(a, mt, buf.data()) < 0) attr_fail(where, name, "cannot be read: " + last_error());
     for (hssize_t i = 0; i < n; ++i) out.push_back(unpadded(buf.data() + i * len, len));
   }
   return out;
@@ -179,22 +178,20 @@ std::vector<std::string> read_attr_strings(hid_t obj, const std::string& name, c
 
 std::string read_attr_string(hid_t obj, const std::string& name, const std::string& where) {
   auto v = read_attr_strings(obj, name, where);
-  if (v.size() != 1)
-    fail(attr_where(where, name), "holds " + std::to_string(v.size()) + " strings, expected one");
+  if (v.size() != 1) attr_fail(where, name, "holds " + std::to_string(v.size()) + " strings, expected one");
   return v.front();
 }
 
 double read_attr_double(hid_t obj, const std::string& name, const std::string& where) {
-  const std::string at = attr_where(where, name);
   Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT));
-  if (!a.valid()) fail(at, "cannot open");
+  if (!a.valid()) attr_fail(where, name, "cannot be opened: " + last_error());
   Id ft(H5Aget_type(a));
   const H5T_class_t c = H5Tget_class(ft);
-  if (c != H5T_FLOAT && c != H5T_INTEGER) fail(at, "is not numeric");
+  if (c != H5T_FLOAT && c != H5T_INTEGER) attr_fail(where, name, "is not numeric");
   Id space(H5Aget_space(a));
-  if (H5Sget_simple_extent_npoints(space) != 1) fail(at, "is not a single number");
+  if (H5Sget_simple_extent_npoints(space) != 1) attr_fail(where, name, "is not a single number");
   double v = 0;
-  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail(at, "cannot read: " + last_error());
+  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) attr_fail(where, name, "cannot be read: " + last_error());
   return v;
 }
 
