@@ -48,6 +48,7 @@ set(GRANVDW_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/granvdw")
 add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(analysis)
+add_subdirectory(python)  # the granvdw Python module, when pybind11 is found
 
 if(GRANVDW_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "classify_report.hpp"
 #include "commands.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
@@ -110,8 +111,10 @@ void criterion_json(io::JsonWriter& j, const Criterion& c) {
   j.end_object();
 }
 
-std::string json_report(const RunClassifier& run, const std::string& protocol, double start_amplitude,
-                        const PhaseThresholds& t) {
+}  // namespace
+
+std::string classify_json_report(const RunClassifier& run, const std::string& protocol, double start_amplitude,
+                                 const PhaseThresholds& t) {
   const RunParameters& p = run.parameters();
   const Evidence e = run.evidence().evidence();
   const PhaseClassifier& c = run.classifier();
@@ -257,6 +260,8 @@ std::string json_report(const RunClassifier& run, const std::string& protocol, d
   return j.str() + "\n";
 }
 
+namespace {
+
 void emit(const std::string& text, const std::string& path) {
   if (path.empty()) {
     std::fputs(text.c_str(), stdout);
@@ -283,7 +288,7 @@ void run_classify(const ClassifyCommand& o) {
     row.write_csv(o.csv);
   }
   if (o.json)
-    emit(json_report(run, o.protocol, o.start_amplitude, options.thresholds), o.output);
+    emit(classify_json_report(run, o.protocol, o.start_amplitude, options.thresholds), o.output);
   else if (!o.quiet || !o.output.empty())
     emit(text_report(run, o.protocol), o.output);
 }
