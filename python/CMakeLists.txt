@@ -1,14 +1,20 @@
 # The granvdw Python module (docs/python.md): pybind11 bindings over the same
 # libraries granvdw-analyze links, so the module and the CLI cannot disagree.
-# Built when pybind11 is found; GRANVDW_PYTHON=OFF skips it, ON without
-# pybind11 is an error.
+# Built when pybind11 is found (and GRANVDW_SANITIZE is off);
+# GRANVDW_PYTHON=OFF skips it, ON without pybind11 is an error.
 if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
   # The Debian interpreter, whose headers (python3-dev) and site-packages
   # path match; a python3 earlier on PATH (pyenv, venv) would not.
   set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python the granvdw module is built for")
 endif()
 find_package(pybind11 CONFIG QUIET)
-option(GRANVDW_PYTHON "Build the granvdw Python module (needs pybind11, python3-dev)" ${pybind11_FOUND})
+# Off by default under the sanitizers: an ASan-built extension does not load
+# into an uninstrumented interpreter (the runtime must come first).
+set(granvdw_python_default OFF)
+if(pybind11_FOUND AND NOT GRANVDW_SANITIZE)
+  set(granvdw_python_default ON)
+endif()
+option(GRANVDW_PYTHON "Build the granvdw Python module (needs pybind11, python3-dev)" ${granvdw_python_default})
 if(NOT GRANVDW_PYTHON)
   return()
 endif()

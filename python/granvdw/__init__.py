@@ -20,5 +20,5 @@ from ._granvdw import (  # noqa: F401
     set_num_threads,
 )
 
-__all__ = ["Box", "Error", "FrameAnalysis", "Trajectory", "classify", "get_num_threads", "open",
-           "set_num_threads"]
+# Not "open": `from granvdw import *` must not shadow the builtin.
+__all__ = ["Box", "Error", "FrameAnalysis", "Trajectory", "classify", "get_num_threads", "set_num_threads"]

@@ -81,6 +81,16 @@ class ModuleTest(unittest.TestCase):
         self.assert_same_particles(csv, fa)
         self.assertNotEqual(list(fa.Z), list(self.analysis(-1).Z))
 
+    def test_diameter_option_as_in_the_cli(self):
+        csv = self.cli_particles(-1, "--diameter", "80um")
+        t = granvdw.open(self.h5, diameter="80um")
+        self.assertAlmostEqual(t.diameter, 80e-6, delta=1e-18)  # 80 * 1e-6, as the CLI parses it
+        self.assertEqual(granvdw.open(self.h5, diameter=80e-6).diameter, 80e-6)
+        fa = granvdw.FrameAnalysis(t.box(-1), t.diameter).compute(t[-1])
+        self.assert_same_particles(csv, fa)
+        with self.assertRaisesRegex(granvdw.Error, "--diameter"):
+            granvdw.open(self.h5, diameter="80 parsecs")
+
     def test_crystal_frame_has_solid_clusters(self):
         fa = self.analysis(0)
         self.assertGreater(fa.solid.sum(), 0)
