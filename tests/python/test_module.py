@@ -2,6 +2,8 @@
 per-particle arrays equal to the CSV of `particles` to the last bit (the CLI
 prints the shortest decimal that reads back as the same double), classify()
 equal to `classify --json`, and the CLI's errors as granvdw.Error."""
+import contextlib
+import io
 import json
 import os
 import subprocess
@@ -167,6 +169,14 @@ class ModuleTest(unittest.TestCase):
         self.assertIn(missing, str(e.exception))
         with self.assertRaises(granvdw.Error):
             granvdw.classify(self.h5, thresholds={"no_such_threshold": 1.0})
+
+    def test_docs_example_runs(self):
+        with open(os.path.join(SOURCE, "docs", "python.md")) as f:
+            text = f.read()
+        code = text.split("```python\n", 1)[1].split("```", 1)[0]
+        with contextlib.redirect_stdout(io.StringIO()) as out:
+            exec(code.replace('"run.h5"', repr(self.h5)), {})
+        self.assertIn("solid-like:", out.getvalue())
 
     def test_bad_input_is_refused(self):
         box = granvdw.Box(1.0, 1.0, walls=(0.0, 1.0))
