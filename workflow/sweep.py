@@ -136,6 +136,7 @@ class Sweep:
         unknown = set(self.anneal) - {"require_steady"}
         if unknown:
             raise SweepError("%s: unknown [anneal] keys %s" % (where, ", ".join(sorted(unknown))))
+        self.slurm = data.get("slurm", {})
         self.points = self._points()
         self.by_name = {p.name: p for p in self.points}
 
@@ -195,6 +196,7 @@ class Sweep:
 
     def require_steady(self):
         return bool(self.anneal.get("require_steady", True))
+
     def slurm_resources(self, table):
         """slurm_account and slurm_partition of the [slurm] table, the
         partition overridden by the rule's own table; Snakemake's --slurm

@@ -26,11 +26,11 @@ struct ClassifyCli {
 inline void add_classify_options(CLI::App& cmd, ClassifyCli& o) {
   cmd.add_option("--last", o.options.last, "pool at most LAST frames of the steady part")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(usage::positive());
   cmd.add_option("--spacing", o.options.spacing,
                  "steps between pooled frames, at least (the plug's correlation time; 0: consecutive frames)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(usage::non_negative());
   cmd.add_option("--min-frames", o.options.min_frames,
                  "fewer frames that far apart: pool the last LAST frames instead, with a warning")
       ->capture_default_str()
