@@ -16,6 +16,9 @@ option(GRANVDW_NATIVE "Optimise for the build machine (-march=native)" OFF)
 option(GRANVDW_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(GRANVDW_TESTS "Build the test suite" ON)
 option(GRANVDW_BENCH "Build Google Benchmark kernels" ON)
+# libFuzzer targets of tests/fuzz (clang only; tests/fuzz/run.sh): builds
+# common/ and the fuzzers, nothing else.
+option(GRANVDW_FUZZ "Build only the libFuzzer targets (CC=clang CXX=clang++)" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(GRANVDW_NATIVE)
@@ -41,6 +44,15 @@ find_package(GSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CGAL REQUIRED)
+
+if(GRANVDW_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(common)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 include(GNUInstallDirs)
 set(GRANVDW_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/granvdw")

@@ -89,13 +89,19 @@ std::vector<T> read_time_axis(hid_t group, const char* name, hsize_t rows, const
   const hid_t mt = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64;
   const auto dims = h5::shape(d);
   if (dims.empty()) {
-    T interval{};
-    if (H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, &interval) < 0)
+    // In double: an int64 interval or offset near its range would overflow.
+    double interval = 0, offset = 0;
+    if (H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &interval) < 0)
       fail(where, "cannot read: " + h5::last_error());
-    T offset{};
-    if (h5::has_attr(d, "offset")) offset = static_cast<T>(h5::read_attr_double(d, "offset", where));
+    if (h5::has_attr(d, "offset")) offset = h5::read_attr_double(d, "offset", where);
     auto out = buffer<T>(value_count({rows}, where), where);
-    for (hsize_t i = 0; i < rows; ++i) out[i] = offset + static_cast<T>(i) * interval;
+    for (hsize_t i = 0; i < rows; ++i) {
+      const double v = offset + static_cast<double>(i) * interval;
+      if (!std::isfinite(v) || (std::is_integral_v<T> && std::fabs(v) >= 0x1p62))
+        fail(where, "fixed interval " + std::to_string(interval) + " from " + std::to_string(offset) +
+                        " leaves the range of steps and times at row " + std::to_string(i));
+      out[i] = static_cast<T>(v);
+    }
     return out;
   }
   if (dims.size() != 1) fail(where, "must be one-dimensional; has shape " + shape_text(dims));
@@ -209,7 +215,13 @@ void H5mdReader::open_file() {
   file_ = Id(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   std::string reason = file_.valid() ? "" : h5::last_error();
   // Files of other writers may be in SWMR mode (or left flagged by a crash).
-  if (!file_.valid()) file_ = Id(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT));
+  // A SWMR reader retries metadata that fails its checksum (100 times by
+  // default, sleeping longer each time): a corrupt file would hang it.
+  if (!file_.valid()) {
+    Id fapl(H5Pcreate(H5P_FILE_ACCESS));
+    H5Pset_metadata_read_attempts(fapl, 1);
+    file_ = Id(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl));
+  }
   if (file_.valid()) return;
   if (reason.find("lock") != std::string::npos || reason.find("errno = 11,") != std::string::npos)
     fail(path_, "is locked: another process has it open for writing (probably a running granvdw-sim). To read "

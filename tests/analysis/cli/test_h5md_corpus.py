@@ -98,6 +98,16 @@ def not_hdf5(path, work):
         f.write("frame,x\n0,1\n")
 
 
+def corrupt_superblock(path, work):
+    """Checksummed metadata (libver latest) with a broken base address, as
+    fuzz_h5md_raw found: the SWMR retry of the open slept for minutes."""
+    with h5py.File(path, "w", libver="latest") as f:
+        f["particles/all/position/value"] = np.zeros((1, 2, 3))
+    with open(path, "r+b") as f:
+        f.seek(16)
+        f.write(b"\xfe" + b"\xff" * 11)
+
+
 def classify_csv(path, work):
     """The base file and, beside it, its one-row phase table."""
     write_base(path)
@@ -179,6 +189,11 @@ CASES = [
      PARTICLES, 1, "is not a numeric dataset"),
     ("step missing", edit(lambda f: f.__delitem__("particles/all/position/step")), PARTICLES, 1,
      "missing step dataset"),
+    ("fixed-interval steps overflow (UB found by fuzz_h5md_reader)",
+     edit(lambda f: (f.__delitem__("particles/all/position/step"),
+                     f.create_dataset("particles/all/position/step", data=np.int64(9 * 10**18))
+                     .attrs.create("offset", 9e18))),
+     PARTICLES, 1, "/particles/all/position/step: fixed interval"),
     ("step of rank 2", edit(lambda f: replace(f, "particles/all/position/step", np.zeros((2, 2), "i8"))),
      PARTICLES, 1, "/particles/all/position/step: must be one-dimensional; has shape [2, 2]"),
     ("scalar velocity (crashed)", edit(lambda f: f.create_dataset("particles/all/velocity/value", data=1.0)),
@@ -198,6 +213,7 @@ CASES = [
      edit(lambda f: series(f, "wall_position", np.tile([0, EDGES[2]], (2, 1)), steps=[10, 0])), PARTICLES, 1,
      "/observables/wall_position/step: steps must increase"),
     ("not an HDF5 file", not_hdf5, PARTICLES, 1, "not an HDF5 file"),
+    ("corrupt superblock (hung)", corrupt_superblock, PARTICLES, 1, "cannot open HDF5 file: incorrect metadata checksum"),
     ("no such file", lambda path, work: None, PARTICLES, 1, "no such file"),
     # output paths
     ("particles -o the input", base(), ["particles", "{in}", "--diameter", "70um", "-q", "-o", "{in}"], 1,
@@ -234,7 +250,7 @@ def digest(path):
 
 
 def analyze(args, **kw):
-    return subprocess.run([ANALYZE] + [str(a) for a in args], capture_output=True, text=True, **kw)
+    return subprocess.run([ANALYZE] + [str(a) for a in args], capture_output=True, text=True, timeout=60, **kw)
 
 
 class Corpus(TempDirTest):
