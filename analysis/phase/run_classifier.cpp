@@ -24,7 +24,8 @@ std::optional<Series> potential_energy(const H5mdReader& r) {
     if (!sum) {
       sum = std::move(s);
     } else {
-      if (s.step != sum->step || s.value.size() != sum->value.size()) fail(r.path() + ": /observables/" + part, "sampled at other steps than the rest");
+      if (s.step != sum->step || s.value.size() != sum->value.size())
+        fail(r.path() + ": /observables/" + part, "sampled at other steps than the rest");
       for (std::size_t i = 0; i < s.value.size(); ++i) sum->value[i] += s.value[i];
     }
   }

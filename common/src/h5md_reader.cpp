@@ -339,7 +339,8 @@ void H5mdReader::read_walls() {
   Id wg = h5::open_group(file_, "observables/wall_position", path_);
   Id wv = open_numeric(wg, "value", at);
   const auto wd = h5::shape(wv);
-  if (wd.size() != 2 || wd[1] != 2) fail(path_, object + "/value must have shape [frames, 2]; it has " + shape_text(wd));
+  if (wd.size() != 2 || wd[1] != 2)
+    fail(path_, object + "/value must have shape [frames, 2]; it has " + shape_text(wd));
   wall_steps_ = read_time_axis<std::int64_t>(wg, "step", wd[0], path_, object);
   if (wall_steps_.empty() && wd[0] > 0) fail(at, "missing step dataset");
   walls_ = read_all(wv, at + "/value");

@@ -43,7 +43,9 @@ const char* const kVelocityUnits =
     "Angstrom; times s, ms, us, ns, ps, fs)";
 
 Unit parse_unit(const std::string& text, const std::string& what) {
-  const auto bad = [&](const std::string& why) -> Unit { fail(what, "unit '" + text + "' is not supported (" + why + ")"); };
+  const auto bad = [&](const std::string& why) -> Unit {
+    fail(what, "unit '" + text + "' is not supported (" + why + ")");
+  };
   Unit u;
   const std::size_t first = text.find_first_not_of(' ');
   if (first == std::string::npos || text.substr(first, text.find_last_not_of(' ') + 1 - first) == "1") return u;

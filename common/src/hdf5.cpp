@@ -227,7 +227,8 @@ void require_numeric(hid_t dset, const std::string& where) {
                                            sizeof name, name, nullptr);
     if (id < 0) fail(where, "has an unreadable filter pipeline");
     if (H5Zfilter_avail(id) <= 0)
-      fail(where, "is compressed with HDF5 filter " + std::to_string(id) + (*name ? std::string(" (") + name + ")" : "") +
+      fail(where, "is compressed with HDF5 filter " + std::to_string(id) +
+                      (*name ? std::string(" (") + name + ")" : "") +
                       ", which this HDF5 library does not have; rewrite the file without it (e.g. h5repack -f NONE "
                       "in.h5 out.h5, run where the filter is installed) or with gzip");
   }

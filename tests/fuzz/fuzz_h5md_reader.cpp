@@ -96,7 +96,8 @@ class Builder {
     for (auto& x : v) x = value(scale);
     const int type = p_.ConsumeIntegralInRange(0, 9);
     const hid_t ft = type == 0 ? H5T_IEEE_F32LE : type == 1 ? H5T_STD_I64LE : H5T_IEEE_F64LE;
-    Id space(dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+    Id space(dims.empty() ? H5Screate(H5S_SCALAR)
+                          : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
     Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
     if (!dims.empty() && n > 0 && p_.ConsumeBool()) {
       std::vector<hsize_t> chunk(dims);
@@ -190,7 +191,8 @@ class Builder {
       if (p_.ConsumeBool()) granvdw::h5::write_attr(g, "diameter", value(1e-4));
       else strings(g, "diameter", {"70um"});
     }
-    if (p_.ConsumeBool()) granvdw::h5::write_string_dataset(file, "parameters/config", p_.ConsumeRandomLengthString(64));
+    if (p_.ConsumeBool())
+      granvdw::h5::write_string_dataset(file, "parameters/config", p_.ConsumeRandomLengthString(64));
   }
 
  private:

@@ -7,7 +7,6 @@ Each CASES row: name, how to damage the base file, the command, the expected
 exit code and a substring of the message. Then positive tests: the same
 crystal in other units and string kinds gives the same per-particle values
 as the metre original."""
-import contextlib
 import hashlib
 import os
 import subprocess
@@ -145,7 +144,8 @@ CASES = [
     ("unit attribute not a string", edit(lambda f: f["particles/all/position/value"].attrs.create("unit", 3)),
      PARTICLES, 1, "/particles/all/position/value: attribute 'unit' is not a string"),
     ("unit attribute of two strings",
-     edit(lambda f: f["particles/all/position/value"].attrs.create("unit", np.array(["m", "nm"], dtype=h5py.string_dtype()))),
+     edit(lambda f: f["particles/all/position/value"].attrs.create(
+         "unit", np.array(["m", "nm"], dtype=h5py.string_dtype()))),
      PARTICLES, 1, "attribute 'unit' holds 2 strings, expected one"),
     # box
     ("periodic z", base(boundary=("periodic",) * 3), PARTICLES, 1, "periodic in z: the slab analysis needs walls"),
@@ -184,8 +184,8 @@ CASES = [
      PARTICLES, 1, "it has [2, 5, 4]"),
     ("no particles", edit(lambda f: replace(f, "particles/all/position/value", np.zeros((2, 0, 3)))), PARTICLES,
      1, "holds no particles"),
-    ("positions as strings", edit(lambda f: replace(f, "particles/all/position/value", np.array([b"x"] * 6)
-                                                   .reshape(1, 2, 3))),
+    ("positions as strings",
+     edit(lambda f: replace(f, "particles/all/position/value", np.array([b"x"] * 6).reshape(1, 2, 3))),
      PARTICLES, 1, "is not a numeric dataset"),
     ("step missing", edit(lambda f: f.__delitem__("particles/all/position/step")), PARTICLES, 1,
      "missing step dataset"),
@@ -213,7 +213,8 @@ CASES = [
      edit(lambda f: series(f, "wall_position", np.tile([0, EDGES[2]], (2, 1)), steps=[10, 0])), PARTICLES, 1,
      "/observables/wall_position/step: steps must increase"),
     ("not an HDF5 file", not_hdf5, PARTICLES, 1, "not an HDF5 file"),
-    ("corrupt superblock (hung)", corrupt_superblock, PARTICLES, 1, "cannot open HDF5 file: incorrect metadata checksum"),
+    ("corrupt superblock (hung)", corrupt_superblock, PARTICLES, 1,
+     "cannot open HDF5 file: incorrect metadata checksum"),
     ("no such file", lambda path, work: None, PARTICLES, 1, "no such file"),
     # output paths
     ("particles -o the input", base(), ["particles", "{in}", "--diameter", "70um", "-q", "-o", "{in}"], 1,
@@ -413,7 +414,8 @@ class SameResultsInOtherUnits(TempDirTest):
         grid = np.stack(np.meshgrid(np.arange(5), np.arange(4), np.arange(4), indexing="ij"), -1).reshape(-1, 3)
         pos = (grid * 2.0 + 1.0) * D
         vel = rng.normal(0, 0.01, grid.shape)  # m/s
-        for k, (unit, factor) in enumerate((("mm s-1", 1e3), ("nm/ps", 1e-3), ("um ms^-1", 1e3), ("Angstrom fs-1", 1e-5))):
+        units = (("mm s-1", 1e3), ("nm/ps", 1e-3), ("um ms^-1", 1e3), ("Angstrom fs-1", 1e-5))
+        for k, (unit, factor) in enumerate(units):
             with self.subTest(unit):
                 src = self.path("v.h5")
                 with h5py.File(src, "w") as f:
