@@ -38,7 +38,24 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   refuse_input_as_output(path_);
   std::error_code ec;
   if (fs::is_directory(path_, ec)) fail(path_, "cannot create: it is a directory");
-  const fs::path target(path_);
+  // A device or pipe (-o /dev/stdout) is written as it is: renaming over it
+  // would replace it.
+  const fs::file_status st = fs::status(path_, ec);
+  if (!ec && fs::exists(st) && !fs::is_regular_file(st)) {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) fail(path_, std::string("cannot open: ") + std::strerror(errno));
+    temp_ = path_;
+    direct_ = true;
+    return;
+  }
+  // Through a link (-o /dev/stdout into a file, or a link the user keeps)
+  // the file it points at is replaced, not the link.
+  fs::path target(path_);
+  if (fs::is_symlink(target, ec)) {
+    const fs::path real = fs::canonical(target, ec);
+    if (!ec) target = real;
+  }
+  final_ = target.string();
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) fail(path_, "cannot create: no directory " + dir.string());
   // Same directory, so that the rename is atomic; mode 0666 less the umask,
@@ -59,7 +76,7 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
 
 OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
-  if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+  if (!committed_ && !direct_ && !temp_.empty()) ::unlink(temp_.c_str());
 }
 
 std::FILE* OutputFile::open_stream() {
@@ -76,8 +93,12 @@ void OutputFile::commit() {
     ::close(fd_);
     fd_ = -1;
   }
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   refuse_input_as_output(path_);  // an input may have appeared under this name meanwhile
-  if (std::rename(temp_.c_str(), path_.c_str()) != 0)
+  if (std::rename(temp_.c_str(), final_.c_str()) != 0)
     fail(path_, std::string("cannot replace with the finished output: ") + std::strerror(errno));
   committed_ = true;
 }

@@ -3,6 +3,7 @@
 // own directory and renamed over the target only when complete, so a failed
 // or interrupted run leaves the previous output as it was; and no output may
 // replace one of the command's inputs (a trajectory given as -o by mistake).
+// A target that is a device or a pipe (/dev/stdout) is written directly.
 #include <cstdio>
 #include <string>
 
@@ -32,9 +33,9 @@ class OutputFile {
   void commit();
 
  private:
-  std::string path_, temp_;
+  std::string path_, temp_, final_;  // final_: path_ with a last link resolved
   int fd_ = -1;
-  bool committed_ = false;
+  bool committed_ = false, direct_ = false;  // direct_: a device or pipe, no temporary
 };
 
 }  // namespace granvdw::io

@@ -94,6 +94,25 @@ TEST_F(OutputFileTest, AnInputIsNeverAnOutput) {
   EXPECT_EQ(files(), 2u);
 }
 
+TEST_F(OutputFileTest, ADeviceIsWrittenInPlace) {
+  TextWriter w("/dev/null", ',');
+  w.line("gone");
+  w.close();
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  for (const auto& e : fs::directory_iterator("/dev"))
+    EXPECT_EQ(e.path().filename().string().rfind(".null.tmp-", 0), std::string::npos) << e.path();
+}
+
+TEST_F(OutputFileTest, ALinkKeepsPointingAtTheNewOutput) {
+  put(path("real.csv"), "old\n");
+  fs::create_symlink(path("real.csv"), path("link.csv"));
+  TextWriter w(path("link.csv"), ',');
+  w.line("new");
+  w.close();
+  EXPECT_TRUE(fs::is_symlink(path("link.csv")));
+  EXPECT_EQ(slurp(path("real.csv")), "new\n");
+}
+
 TEST_F(OutputFileTest, ReasonsNameTheCause) {
   try {
     ResultsFile r(path("missing/o.h5"));
