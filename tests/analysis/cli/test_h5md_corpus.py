@@ -7,7 +7,6 @@ Each CASES row: name, how to damage the base file, the command, the expected
 exit code and a substring of the message. Then positive tests: the same
 crystal in other units and string kinds gives the same per-particle values
 as the metre original."""
-import contextlib
 import hashlib
 import os
 import subprocess
@@ -98,6 +97,16 @@ def not_hdf5(path, work):
         f.write("frame,x\n0,1\n")
 
 
+def corrupt_superblock(path, work):
+    """Checksummed metadata (libver latest) with a broken base address, as
+    fuzz_h5md_raw found: the SWMR retry of the open slept for minutes."""
+    with h5py.File(path, "w", libver="latest") as f:
+        f["particles/all/position/value"] = np.zeros((1, 2, 3))
+    with open(path, "r+b") as f:
+        f.seek(16)
+        f.write(b"\xfe" + b"\xff" * 11)
+
+
 def classify_csv(path, work):
     """The base file and, beside it, its one-row phase table."""
     write_base(path)
@@ -135,7 +144,8 @@ CASES = [
     ("unit attribute not a string", edit(lambda f: f["particles/all/position/value"].attrs.create("unit", 3)),
      PARTICLES, 1, "/particles/all/position/value: attribute 'unit' is not a string"),
     ("unit attribute of two strings",
-     edit(lambda f: f["particles/all/position/value"].attrs.create("unit", np.array(["m", "nm"], dtype=h5py.string_dtype()))),
+     edit(lambda f: f["particles/all/position/value"].attrs.create(
+         "unit", np.array(["m", "nm"], dtype=h5py.string_dtype()))),
      PARTICLES, 1, "attribute 'unit' holds 2 strings, expected one"),
     # box
     ("periodic z", base(boundary=("periodic",) * 3), PARTICLES, 1, "periodic in z: the slab analysis needs walls"),
@@ -174,11 +184,16 @@ CASES = [
      PARTICLES, 1, "it has [2, 5, 4]"),
     ("no particles", edit(lambda f: replace(f, "particles/all/position/value", np.zeros((2, 0, 3)))), PARTICLES,
      1, "holds no particles"),
-    ("positions as strings", edit(lambda f: replace(f, "particles/all/position/value", np.array([b"x"] * 6)
-                                                   .reshape(1, 2, 3))),
+    ("positions as strings",
+     edit(lambda f: replace(f, "particles/all/position/value", np.array([b"x"] * 6).reshape(1, 2, 3))),
      PARTICLES, 1, "is not a numeric dataset"),
     ("step missing", edit(lambda f: f.__delitem__("particles/all/position/step")), PARTICLES, 1,
      "missing step dataset"),
+    ("fixed-interval steps overflow (UB found by fuzz_h5md_reader)",
+     edit(lambda f: (f.__delitem__("particles/all/position/step"),
+                     f.create_dataset("particles/all/position/step", data=np.int64(9 * 10**18))
+                     .attrs.create("offset", 9e18))),
+     PARTICLES, 1, "/particles/all/position/step: fixed interval"),
     ("step of rank 2", edit(lambda f: replace(f, "particles/all/position/step", np.zeros((2, 2), "i8"))),
      PARTICLES, 1, "/particles/all/position/step: must be one-dimensional; has shape [2, 2]"),
     ("scalar velocity (crashed)", edit(lambda f: f.create_dataset("particles/all/velocity/value", data=1.0)),
@@ -198,6 +213,8 @@ CASES = [
      edit(lambda f: series(f, "wall_position", np.tile([0, EDGES[2]], (2, 1)), steps=[10, 0])), PARTICLES, 1,
      "/observables/wall_position/step: steps must increase"),
     ("not an HDF5 file", not_hdf5, PARTICLES, 1, "not an HDF5 file"),
+    ("corrupt superblock (hung)", corrupt_superblock, PARTICLES, 1,
+     "cannot open HDF5 file: incorrect metadata checksum"),
     ("no such file", lambda path, work: None, PARTICLES, 1, "no such file"),
     # output paths
     ("particles -o the input", base(), ["particles", "{in}", "--diameter", "70um", "-q", "-o", "{in}"], 1,
@@ -234,7 +251,7 @@ def digest(path):
 
 
 def analyze(args, **kw):
-    return subprocess.run([ANALYZE] + [str(a) for a in args], capture_output=True, text=True, **kw)
+    return subprocess.run([ANALYZE] + [str(a) for a in args], capture_output=True, text=True, timeout=60, **kw)
 
 
 class Corpus(TempDirTest):
@@ -397,7 +414,8 @@ class SameResultsInOtherUnits(TempDirTest):
         grid = np.stack(np.meshgrid(np.arange(5), np.arange(4), np.arange(4), indexing="ij"), -1).reshape(-1, 3)
         pos = (grid * 2.0 + 1.0) * D
         vel = rng.normal(0, 0.01, grid.shape)  # m/s
-        for k, (unit, factor) in enumerate((("mm s-1", 1e3), ("nm/ps", 1e-3), ("um ms^-1", 1e3), ("Angstrom fs-1", 1e-5))):
+        units = (("mm s-1", 1e3), ("nm/ps", 1e-3), ("um ms^-1", 1e3), ("Angstrom fs-1", 1e-5))
+        for k, (unit, factor) in enumerate(units):
             with self.subTest(unit):
                 src = self.path("v.h5")
                 with h5py.File(src, "w") as f:
