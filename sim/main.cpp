@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", opt.resume, "continue OUTPUT from its checkpoint (run.steps may be raised)");
   app.add_flag("--force", opt.force, "overwrite an existing OUTPUT");
   app.add_flag("-q,--quiet", opt.quiet, "no start-up report and no progress line");
+  app.add_option("--progress-every", opt.progress_every,
+                 "seconds between progress lines when stderr is no terminal (a log, a SLURM job); 0: none")
+      ->capture_default_str()
+      ->check(granvdw::usage::non_negative());
   app.add_flag("--dry-run", opt.dry_run, "validate the configuration, print derived quantities, write nothing");
   app.set_version_flag("--version", std::string("granvdw-sim ") + granvdw::kVersion);
   try {

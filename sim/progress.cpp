@@ -4,8 +4,11 @@
 
 namespace granvdw {
 
-Progress::Progress(std::int64_t first, std::int64_t last, std::size_t particles, bool enabled)
-    : first_(first), last_(last), n_(particles), line_(enabled, std::chrono::seconds(1)) {}
+Progress::Progress(std::int64_t first, std::int64_t last, std::size_t particles, bool enabled, double log_every)
+    : first_(first),
+      last_(last),
+      n_(particles),
+      line_(enabled, std::chrono::seconds(1), std::chrono::milliseconds(static_cast<long long>(1000 * log_every))) {}
 
 double Progress::particle_steps_per_second(std::int64_t step) const {
   const double t = elapsed();

@@ -1,6 +1,6 @@
 #pragma once
 // The simulator's progress: step, simulated time, particle-steps/s and ETA,
-// once a second on a terminal.
+// once a second on a terminal, every `log_every` seconds into a log.
 #include <cstdint>
 
 #include "granvdw/status_line.hpp"
@@ -9,7 +9,7 @@ namespace granvdw {
 
 class Progress {
  public:
-  Progress(std::int64_t first, std::int64_t last, std::size_t particles, bool enabled);
+  Progress(std::int64_t first, std::int64_t last, std::size_t particles, bool enabled, double log_every = 0);
   void update(std::int64_t step, double sim_time);
   void finish() { line_.finish(); }
   double particle_steps_per_second(std::int64_t step) const;

@@ -181,7 +181,7 @@ int run(const RunOptions& opt) {
   const auto& o = cfg.output;
   const std::int64_t last = cfg.run.steps;
   auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
-  Progress progress(first, last, sim.state().size(), !opt.quiet);
+  Progress progress(first, last, sim.state().size(), !opt.quiet, opt.progress_every);
   int exit_code = 0;
   std::int64_t ckpt_step = ckpt ? first : -1;  // of the checkpoint on disk
   // The state of the last measured step that passed the guard: what a

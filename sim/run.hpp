@@ -12,6 +12,7 @@ struct RunOptions {
   std::string output;
   int threads = 0;  // 0: OpenMP default
   bool resume = false, force = false, quiet = false, dry_run = false;
+  double progress_every = 600;  // s between progress lines when stderr is no terminal; 0: none
 };
 
 // Returns the process exit code: 0 done, 128 + signal when interrupted

@@ -6,8 +6,11 @@
 
 namespace granvdw {
 
-StatusLine::StatusLine(bool enabled, std::chrono::milliseconds interval)
-    : enabled_(enabled && isatty(STDERR_FILENO)), interval_(interval), start_(Clock::now()), last_(start_) {}
+StatusLine::StatusLine(bool enabled, std::chrono::milliseconds interval, std::chrono::milliseconds log_interval)
+    : terminal_(isatty(STDERR_FILENO) != 0), start_(Clock::now()), last_(start_) {
+  enabled_ = enabled && (terminal_ || log_interval.count() > 0);
+  interval_ = terminal_ ? interval : log_interval;
+}
 
 double StatusLine::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
@@ -20,6 +23,11 @@ bool StatusLine::due(bool force) {
 }
 
 void StatusLine::show(const std::string& text) {
+  if (!terminal_) {
+    std::fprintf(stderr, "progress: %s\n", text.c_str());
+    std::fflush(stderr);
+    return;
+  }
   std::fprintf(stderr, "\r%s   ", text.c_str());
   std::fflush(stderr);
   shown_ = true;

@@ -55,6 +55,22 @@ class RunControl(TempDirTest):
         self.assertNotEqual(p.returncode, 0)
         self.assertIn("contact.restitution", p.stderr)
 
+    def test_progress_lines_into_a_log(self):
+        # stderr is a pipe here, as in a SLURM job: plain lines at the
+        # interval asked for, none by default within a short run.
+        out = self.path("run.h5")
+        base = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "-o", out, "--force"]
+        for o in SMALL + ["run.steps=20000", "output.snapshot_every=20000", "output.thermo_every=20000"]:
+            base += ["--set", o]
+        p = subprocess.run(base + ["--progress-every", "0.001"], capture_output=True, text=True, check=True)
+        lines = [line for line in p.stderr.splitlines() if line.startswith("progress: step ")]
+        self.assertGreaterEqual(len(lines), 1, p.stderr)
+        self.assertIn("particle-steps/s", lines[0])
+        self.assertIn("ETA", lines[0])
+        self.assertNotIn("\r", p.stderr)
+        p = subprocess.run(base, capture_output=True, text=True, check=True)
+        self.assertNotIn("progress:", p.stderr)
+
     def interrupt(self, out, sig, overrides):
         cmd = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "-o", out, "--quiet"]
         for o in SMALL + overrides:

@@ -1,7 +1,8 @@
 #pragma once
-// One self-overwriting status line on stderr, shown only when stderr is a
-// terminal (logs and tests stay clean) and at most once per interval: the
-// mechanics behind the simulator's and the analyzer's progress reports.
+// Progress on stderr, the mechanics behind the simulator's and the
+// analyzer's reports: on a terminal one self-overwriting line at most once
+// per interval; otherwise (a log file, a SLURM job) a plain line at most once
+// per log interval, none when that is zero (tests and pipes stay clean).
 #include <chrono>
 #include <string>
 
@@ -9,7 +10,8 @@ namespace granvdw {
 
 class StatusLine {
  public:
-  StatusLine(bool enabled, std::chrono::milliseconds interval);
+  StatusLine(bool enabled, std::chrono::milliseconds interval,
+             std::chrono::milliseconds log_interval = std::chrono::milliseconds(0));
   StatusLine(const StatusLine&) = delete;
   StatusLine& operator=(const StatusLine&) = delete;
   ~StatusLine() { finish(); }  // so that an error message starts on a line of its own
@@ -24,7 +26,7 @@ class StatusLine {
 
  private:
   using Clock = std::chrono::steady_clock;
-  bool enabled_, shown_ = false;
+  bool enabled_, terminal_, shown_ = false;
   std::chrono::milliseconds interval_;
   Clock::time_point start_, last_;
 };
