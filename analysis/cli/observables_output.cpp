@@ -141,7 +141,7 @@ void write_observables_hdf5(const std::string& path, const TrajectoryInput& inpu
     out.attribute(g, "description", d.description);
   }
   out.write_scalar("distributions/phi_loc/phi_pmax", nan_if_empty(obs.phi_pmax()), "1",
-                   "peak of the dense mode (phi_loc > 0.3) over all frames; NaN if none");
+                   "peak of the dense mode (phi_loc >= 0.3, the classifier's phi_dense) over all frames; NaN if none");
 
   out.write("rdf", rdf_table(obs.rdf()));
   out.attribute("rdf", "frames", static_cast<std::int64_t>(obs.rdf().frames()));
