@@ -212,19 +212,14 @@ void H5mdReader::open_file() {
   if (!std::filesystem::exists(path_, ec)) fail(path_, "not an HDF5 file (or missing): no such file");
   if (std::filesystem::is_directory(path_, ec)) fail(path_, "is a directory, not an HDF5 file");
   if (H5Fis_hdf5(path_.c_str()) <= 0) fail(path_, "not an HDF5 file");
-  file_ = Id(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  std::string reason = file_.valid() ? "" : h5::last_error();
-  // Files of other writers may be in SWMR mode (or left flagged by a crash).
-  // A SWMR reader retries metadata that fails its checksum (100 times by
-  // default, sleeping longer each time): a corrupt file would hang it.
-  if (!file_.valid()) {
-    Id fapl(H5Pcreate(H5P_FILE_ACCESS));
-    H5Pset_metadata_read_attempts(fapl, 1);
-    file_ = Id(H5Fopen(path_.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl));
-  }
+  // A running (or killed) granvdw-sim's file opens as a SWMR reader: the
+  // frames whose step is written so far.
+  std::string reason;
+  file_ = h5::open_readonly(path_, &reason);
   if (file_.valid()) return;
   if (reason.find("lock") != std::string::npos || reason.find("errno = 11,") != std::string::npos)
-    fail(path_, "is locked: another process has it open for writing (probably a running granvdw-sim). To read "
+    fail(path_, "is locked: another process has it open for writing without SWMR (another program, or a granvdw-sim older "
+                "than SWMR trajectories). To read "
                 "the frames flushed so far, run with HDF5_USE_FILE_LOCKING=FALSE in the environment (a read-only "
                 "view; the last frame may be incomplete and is then skipped). HDF5 said: " + reason);
   fail(path_, "cannot open HDF5 file: " + reason);

@@ -49,6 +49,22 @@ void create_element(hid_t parent, const std::string& name, hid_t type, const std
   if (!unit.empty()) h5::write_attr(v, "unit", unit);
 }
 
+// File access for SWMR writing: latest format bounds (which SWMR needs);
+// with `clear_flags`, also clears the "open for writing" flags that a killed
+// run leaves in the superblock (what h5clear -s does). Only one simulator
+// writes a file (RUN.h5.lock), so such flags are always stale.
+Id swmr_fapl(bool clear_flags) {
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!fapl.valid() || H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST) < 0)
+    fail("HDF5", "cannot set the file format bounds: " + h5::error_reason());
+  if (clear_flags) {
+    hbool_t clear = true;
+    if (H5Pset(fapl, "clear_status_flags", &clear) < 0)
+      fail("HDF5", "cannot ask to clear the file's status flags: " + h5::error_reason());
+  }
+  return fapl;
+}
+
 hsize_t rows(hid_t d) { return h5::shape(d).at(0); }
 
 void append_row(hid_t parent, const std::string& path, hid_t memtype, const void* data) {
@@ -133,11 +149,11 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   H5mdWriter w;
   w.path_ = path;
   w.layout_ = layout;
-  // Default (earliest) file format on purpose: newer superblocks mark a file
-  // "open for writing" until it is closed, and a killed run could then not be
-  // opened by plain readers without h5clear. Flushing after every frame keeps
-  // the file consistent instead.
-  w.file_ = Id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  // Latest file format, for SWMR: readers follow the run while it appends.
+  // A killed run leaves the file flagged "open for writing"; SWMR readers
+  // (granvdw-analyze, h5py swmr=True) still open it, and --resume clears it.
+  Id fapl = swmr_fapl(false);
+  w.file_ = Id(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
   if (!w.file_.valid()) {
     const std::string why = h5::open_failure(tmp);
     std::error_code ec;
@@ -146,6 +162,8 @@ H5mdWriter H5mdWriter::create(const std::string& path, const H5mdLayout& layout,
   }
   try {
     w.build();
+    // Every object and attribute exists now: SWMR forbids creating more.
+    if (H5Fstart_swmr_write(w.file_) < 0) fail("SWMR", "cannot start SWMR writing: " + h5::error_reason());
   } catch (const Error& e) {
     w.file_ = Id();
     std::error_code ec;
@@ -204,8 +222,21 @@ H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout,
   H5mdWriter w;
   w.path_ = path;
   w.layout_ = layout;
-  w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  // Files of older versions (superblock < 3) cannot be SWMR-written: those
+  // are appended to as before, in their own format.
+  Id fapl = swmr_fapl(true);
+  if (H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_LATEST) < 0)
+    fail(path, "cannot set the file format bounds: " + h5::error_reason());
+  w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl));
   if (!w.file_.valid()) fail(path, "cannot open trajectory for resuming: " + h5::open_failure(path));
+  H5F_info2_t info;
+  if (H5Fget_info2(w.file_, &info) < 0) fail(path, "cannot read the superblock: " + h5::error_reason());
+  const bool swmr = info.super.version >= 3;
+  if (swmr) {
+    h5::close(w.file_, path);
+    w.file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDWR, swmr_fapl(true)));
+    if (!w.file_.valid()) fail(path, "cannot open trajectory for resuming: " + h5::open_failure(path));
+  }
   try {
     Id all = h5::open_group(w.file_, "particles/all", path);
     truncate_element(all, "position", last_step);
@@ -217,12 +248,14 @@ H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout,
     fail(path, std::string("cannot resume: ") + e.what());
   }
   w.flush();
+  if (swmr && H5Fstart_swmr_write(w.file_) < 0)
+    fail(path, "cannot start SWMR writing: " + h5::error_reason());
   return w;
 }
 
 TrajectorySummary H5mdWriter::inspect(const std::string& path) {
   h5::silence_errors();
-  Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  Id f = h5::open_readonly(path);
   if (!f.valid()) fail(path, "cannot open trajectory: " + h5::open_failure(path));
   TrajectorySummary t;
   Id pos = h5::open_dataset(f, "particles/all/position/value", path);

@@ -98,6 +98,18 @@ std::string open_failure(const std::string& path) {
   return why;
 }
 
+Id open_readonly(const std::string& path, std::string* reason) {
+  Id f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (f.valid()) return f;
+  if (reason) *reason = last_error();
+  // A SWMR reader retries metadata that fails its checksum (100 times by
+  // default, sleeping longer each time): a corrupt file would hang it. A few
+  // tries still catch a chunk index the writer is updating at that moment.
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_metadata_read_attempts(fapl, 3);
+  return Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl));
+}
+
 void close(Id& id, const std::string& where) {
   if (!id.valid()) return;
   if (close_any(id.release()) < 0) fail(where, "cannot close: " + error_reason());

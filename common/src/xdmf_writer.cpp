@@ -190,8 +190,7 @@ void write(const std::string& path, const Series& s) {
 
 Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_path) {
   const H5mdReader reader(h5_path);
-  h5::Id file(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!file.valid()) file = h5::Id(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT));
+  h5::Id file = h5::open_readonly(h5_path);
   if (!file.valid()) fail(h5_path, "cannot open HDF5 file");
 
   const std::string pos = "/particles/all/position/value", vel = "/particles/all/velocity/value";
@@ -240,8 +239,7 @@ Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_p
 
 std::string stored_length_unit(const std::string& h5_path) {
   h5::silence_errors();
-  h5::Id file(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-  if (!file.valid()) file = h5::Id(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT));
+  h5::Id file = h5::open_readonly(h5_path);
   if (!file.valid()) fail(h5_path, "cannot open HDF5 file");
   h5::Id d = h5::open_dataset(file, "/particles/all/position/value", h5_path);
   return h5::has_attr(d, "unit") ? h5::read_attr_string(d, "unit") : std::string();
@@ -256,7 +254,7 @@ namespace {
 // A run that writes no frames (output.snapshot_every = 0) has nothing to show.
 bool has_frames(const std::string& h5_path) {
   h5::silence_errors();
-  h5::Id file(H5Fopen(h5_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  h5::Id file = h5::open_readonly(h5_path);
   if (!file.valid() || !h5::exists(file, "particles/all/position/step")) return false;
   h5::Id d(H5Dopen2(file, "particles/all/position/step", H5P_DEFAULT));
   const auto dims = h5::shape(d);

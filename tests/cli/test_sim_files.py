@@ -377,8 +377,8 @@ class FileSystem(TempDirTest):
         return proc
 
     def frames_of_running(self, out):
-        env = dict(os.environ, HDF5_USE_FILE_LOCKING="FALSE")
-        code = ("import h5py,sys\nwith h5py.File(sys.argv[1],'r') as f: "
+        env = dict(os.environ)
+        code = ("import h5py,sys\nwith h5py.File(sys.argv[1],'r',swmr=True) as f: "
                 "print(f['particles/all/position/step'].shape[0])")
         p = subprocess.run([sys.executable, "-c", code, out], capture_output=True, text=True, env=env)
         return int(p.stdout) if p.returncode == 0 and p.stdout.strip() else 0

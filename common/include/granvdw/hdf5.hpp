@@ -48,6 +48,10 @@ bool held_by_another_process(const std::string& path);
 // The reason to report when H5Fopen/H5Fcreate of `path` failed: the lock
 // held by another program (with the HDF5_USE_FILE_LOCKING hint), or error_reason().
 std::string open_failure(const std::string& path);
+// Opens `path` read-only; a file being written in SWMR mode (a running
+// granvdw-sim, or one killed) is opened as a SWMR reader instead. Invalid
+// on failure, with the plain open's reason in *reason.
+Id open_readonly(const std::string& path, std::string* reason = nullptr);
 // H5*close with its result checked; throws "where: cannot close: reason".
 // Closing a dataset writes its cached chunks: where a full disk shows.
 void close(Id& id, const std::string& where);
