@@ -49,10 +49,19 @@ def save(fig, prefix):
     return paths
 
 
+def open_trajectory(path):
+    """A granvdw-sim trajectory, also one still being written (or left by a
+    killed run): those are read as HDF5 SWMR files."""
+    try:
+        return h5py.File(path, "r")
+    except OSError:
+        return h5py.File(path, "r", swmr=True)
+
+
 def run_parameters(path):
     """A/d, phi (from N, as the table has it), eps and the diameter of a
     granvdw-sim trajectory, from its /parameters attributes."""
-    with h5py.File(path, "r") as f:
+    with open_trajectory(path) as f:
         par = f["parameters"]
         d = float(par["particles"].attrs["diameter"])
         n = f["particles/all/position/value"].shape[1]

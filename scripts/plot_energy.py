@@ -12,14 +12,19 @@ PREFIX.pdf.
 import argparse
 import json
 
-import h5py
-
-from plot_common import plain_axis, plt, save, si_scale
+from plot_common import open_trajectory, plain_axis, plt, save, si_scale
 
 
 def series(f, name):
     g = f.get("observables/" + name)
     return (g["time"][()], g["value"][()]) if g is not None else None
+
+
+def common_rows(s):
+    """The rows every series has: a running (or killed) run writes a row's
+    values before its time, one observable after another."""
+    n = min((len(v[0]) for v in s.values() if v is not None), default=0)
+    return {k: (v[0][:n], v[1][:n]) if v is not None else None for k, v in s.items()}
 
 
 def main():
@@ -29,10 +34,11 @@ def main():
     p.add_argument("-o", "--output", default="energy", help="prefix of the PNG and PDF")
     a = p.parse_args()
 
-    with h5py.File(a.run, "r") as f:
+    with open_trajectory(a.run) as f:
         s = {n: series(f, n) for n in ("kinetic_energy", "elastic_energy", "vdw_energy", "gravity_energy",
                                         "total_energy", "wall_work", "dissipated_energy")}
         dt = float(f["parameters/run"].attrs["dt"])
+    s = common_rows(s)
     if s["kinetic_energy"] is None:
         raise SystemExit("%s: no /observables/kinetic_energy" % a.run)
     t = s["kinetic_energy"][0]

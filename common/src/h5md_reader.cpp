@@ -218,10 +218,10 @@ void H5mdReader::open_file() {
   file_ = h5::open_readonly(path_, &reason);
   if (file_.valid()) return;
   if (reason.find("lock") != std::string::npos || reason.find("errno = 11,") != std::string::npos)
-    fail(path_, "is locked: another process has it open for writing without SWMR (another program, or a granvdw-sim older "
-                "than SWMR trajectories). To read "
-                "the frames flushed so far, run with HDF5_USE_FILE_LOCKING=FALSE in the environment (a read-only "
-                "view; the last frame may be incomplete and is then skipped). HDF5 said: " + reason);
+    fail(path_, "is locked: another process has it open for writing without SWMR (another program, or a "
+                "granvdw-sim older than SWMR trajectories). To read the frames flushed so far, run with "
+                "HDF5_USE_FILE_LOCKING=FALSE in the environment (a read-only view; the last frame may be "
+                "incomplete and is then skipped). HDF5 said: " + reason);
   fail(path_, "cannot open HDF5 file: " + reason);
 }
 

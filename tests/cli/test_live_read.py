@@ -6,6 +6,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import time
 
 import h5py
@@ -105,6 +106,9 @@ class LiveRead(TempDirTest):
         # Left flagged as SWMR-written: granvdw-analyze still reads it.
         p = analyze(["observables", out, "--frames", "-1", "-o", self.path("o.h5"), "--json"])
         self.assertEqual(p.returncode, 0, p.stderr)
+        plot = subprocess.run([sys.executable, os.path.join(SOURCE, "scripts", "plot_energy.py"), out,
+                               "-o", self.path("energy")], capture_output=True, text=True)
+        self.assertEqual(plot.returncode, 0, plot.stderr)
         with h5py.File(out + ".ckpt", "r") as c:
             at = int(c.attrs["step"])
         sim(["-o", out, "--resume"], ["run.steps=%d" % (at + 600), "output.snapshot_every=200",

@@ -1,7 +1,8 @@
 #pragma once
 // Writes one run as an H5MD 1.1 file: /h5md, /particles/all/{box,position,
-// velocity}, /observables/* time series and /parameters. The file is flushed
-// after every frame, so a killed run stays readable by any HDF5 reader.
+// velocity}, /observables/* time series and /parameters. The file is written
+// in HDF5 SWMR mode and flushed after every frame, so SWMR readers follow a
+// running run, and a killed one stays readable.
 #include <cstdint>
 #include <string>
 #include <vector>
