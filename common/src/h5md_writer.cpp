@@ -325,6 +325,9 @@ void H5mdWriter::write_observables(std::int64_t step, double time, const std::ve
     }
     flush();
     for (const auto& s : layout_.observables) append_stamp(obs, s.name, step, time);
+    // On disk before the next checkpoint, which a killed run resumes from:
+    // its rows must reach to within one interval of it.
+    flush();
   } catch (const Error& e) {
     fail(path_, "cannot write the observables of step " + std::to_string(step) + " (" + e.what() + ")");
   }

@@ -56,7 +56,8 @@ class LiveRead(TempDirTest):
         deadline = time.time() + 60
         while swmr_frames(out) < 2:
             self.assertIsNone(proc.poll(), "the simulation ended before writing 2 frames")
-            self.assertLess(time.time(), deadline, "the running simulation wrote no frames")
+            if time.time() > deadline:
+                self.fail("the running simulation wrote no frames")
             time.sleep(0.05)
         return proc
 

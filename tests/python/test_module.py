@@ -8,6 +8,7 @@ import json
 import os
 import subprocess
 import tempfile
+import time
 import unittest
 
 import h5py
@@ -190,6 +191,39 @@ class ModuleTest(unittest.TestCase):
             granvdw.Box(1.0, 1.0, walls=(1.0, 0.0))
         with self.assertRaises(granvdw.Error):
             granvdw.FrameAnalysis(box, 0.1, rc=-1)
+
+
+class LiveTrajectory(unittest.TestCase):
+    def test_opens_a_run_that_is_still_writing(self):
+        # The simulator writes in HDF5 SWMR mode: no environment setting needed.
+        with tempfile.TemporaryDirectory() as d:
+            h5 = os.path.join(d, "run.h5")
+            cmd = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "--quiet", "-o", h5]
+            for o in RUN[:4] + ["run.steps=100000000", "output.snapshot_every=200",
+                                "output.checkpoint_every=0"]:
+                cmd += ["--set", o]
+            proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
+            try:
+                deadline = time.time() + 60
+                while True:
+                    self.assertIsNone(proc.poll(), "the simulation ended")
+                    if time.time() > deadline:
+                        self.fail("the running simulation wrote no frames")
+                    try:
+                        with h5py.File(h5, "r", swmr=True) as f:
+                            if f["particles/all/position/step"].shape[0] >= 2:
+                                break
+                    except (OSError, KeyError):
+                        pass
+                    time.sleep(0.05)
+                traj = granvdw.open(h5)
+                self.assertGreaterEqual(len(traj), 2)
+                self.assertEqual(traj.n_particles, 367)
+                self.assertTrue(np.all(np.isfinite(traj[-1])))
+                self.assertIsNone(proc.poll(), "the simulation stopped while being read")
+            finally:
+                proc.kill()
+                proc.communicate()
 
 
 if __name__ == "__main__":
