@@ -12,7 +12,8 @@ long runs; labels come from `granvdw-analyze classify`.
 import argparse
 import os
 
-os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")  # read runs that are still writing
+# Runs of older versions hold an HDF5 lock while they write (newer ones write SWMR).
+os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
 
 import h5py
 import numpy as np
@@ -51,7 +52,7 @@ def main():
     ap.add_argument("--csv", help="write the series of the (single) run here")
     a = ap.parse_args()
     for path in a.runs:
-        with h5py.File(path, "r") as f:
+        with h5py.File(path, "r", swmr=True) as f:  # runs that are still writing
             d = f["parameters/particles"].attrs["diameter"]
             pos = f["particles/all/position"]
             steps = pos["step"][()]
