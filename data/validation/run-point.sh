@@ -26,5 +26,8 @@ elif [[ -f data/validation/$name.h5.ckpt ]]; then
   resume=(--resume)
 fi
 echo "$(date -u +%FT%TZ) start $name steps=$steps $* ${resume[*]}" >> "out/validation/$name.log"
-nice -n 19 "$sim" "${common[@]}" "${resume[@]}" >> "out/validation/$name.log" 2>&1
-echo "$(date -u +%FT%TZ) end $name rc=$?" >> "out/validation/$name.log"
+rc=0
+nice -n 19 "$sim" "${common[@]}" "${resume[@]}" >> "out/validation/$name.log" 2>&1 || rc=$?
+# 143: stopped by SIGTERM with a checkpoint (copy it to data/validation/ to go on elsewhere).
+echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "out/validation/$name.log"
+exit "$rc"
