@@ -17,12 +17,17 @@ SMALL = [
 ]
 
 
-def sim(args, overrides=(), config=None, check=True, **kw):
-    """Runs granvdw-sim; returns the CompletedProcess."""
-    cmd = [SIM, config or os.path.join(SOURCE, "data", "thesis.toml"), "--quiet"]
+def sim_command(args, overrides=(), config=None, quiet=True):
+    """The granvdw-sim command line for the small system plus `overrides`."""
+    cmd = [SIM, config or os.path.join(SOURCE, "data", "thesis.toml")] + (["--quiet"] if quiet else [])
     for o in list(SMALL) + list(overrides):
         cmd += ["--set", o]
-    cmd += list(args)
+    return cmd + list(args)
+
+
+def sim(args, overrides=(), config=None, check=True, **kw):
+    """Runs granvdw-sim; returns the CompletedProcess."""
+    cmd = sim_command(args, overrides, config)
     p = subprocess.run(cmd, capture_output=True, text=True, **kw)
     if check and p.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} exited {p.returncode}:\n{p.stderr}")

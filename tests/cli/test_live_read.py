@@ -12,7 +12,7 @@ import time
 import h5py
 import numpy as np
 
-from simtest import SIM, SOURCE, SMALL, TempDirTest, sim
+from simtest import SOURCE, TempDirTest, sim, sim_command
 
 ANALYZE = os.environ["GRANVDW_ANALYZE"]
 LIVE = ["output.snapshot_every=200", "output.thermo_every=100", "output.checkpoint_every=0",
@@ -48,9 +48,7 @@ def analyze(args):
 
 class LiveRead(TempDirTest):
     def start(self, out, overrides):
-        cmd = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "-o", out, "--quiet"]
-        for o in SMALL + overrides:
-            cmd += ["--set", o]
+        cmd = sim_command(["-o", out], overrides)
         proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
         self.addCleanup(lambda: proc.poll() is None and (proc.kill(), proc.communicate()))
         deadline = time.time() + 60

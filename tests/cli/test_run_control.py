@@ -9,7 +9,7 @@ import unittest
 import h5py
 import numpy as np
 
-from simtest import SIM, SOURCE, SMALL, TempDirTest, sim
+from simtest import SIM, SOURCE, TempDirTest, sim, sim_command
 
 FULL = ["run.steps=4000", "output.double_precision=true"]
 
@@ -55,9 +55,9 @@ class RunControl(TempDirTest):
         # stderr is a pipe here, as in a SLURM job: plain lines at the
         # interval asked for, none by default within a short run.
         out = self.path("run.h5")
-        base = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "-o", out, "--force"]
-        for o in SMALL + ["run.steps=20000", "output.snapshot_every=20000", "output.thermo_every=20000"]:
-            base += ["--set", o]
+        base = sim_command(["-o", out, "--force"],
+                           ["run.steps=20000", "output.snapshot_every=20000", "output.thermo_every=20000"],
+                           quiet=False)
         p = subprocess.run(base + ["--progress-every", "0.001"], capture_output=True, text=True, check=True)
         lines = [line for line in p.stderr.splitlines() if line.startswith("progress: step ")]
         self.assertGreaterEqual(len(lines), 1, p.stderr)
@@ -68,9 +68,7 @@ class RunControl(TempDirTest):
         self.assertNotIn("progress:", p.stderr)
 
     def interrupt(self, out, sig, overrides):
-        cmd = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "-o", out, "--quiet"]
-        for o in SMALL + overrides:
-            cmd += ["--set", o]
+        cmd = sim_command(["-o", out], overrides)
         proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
         deadline = time.time() + 60
         while time.time() < deadline:  # wait until a few frames are on disk

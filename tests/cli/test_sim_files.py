@@ -17,7 +17,7 @@ import unittest
 import h5py
 import numpy as np
 
-from simtest import SIM, SOURCE, SMALL, TempDirTest, sim
+from simtest import TempDirTest, sim, sim_command
 
 # Short runs in float64: resumed frames compare bit for bit.
 SHORT = ["run.steps=200", "output.snapshot_every=100", "output.thermo_every=100",
@@ -369,9 +369,7 @@ class FileSystem(TempDirTest):
         self.assertFalse(os.path.exists(out + ".lock"))
 
     def start(self, out, overrides):
-        cmd = [SIM, os.path.join(SOURCE, "data", "thesis.toml"), "-o", out, "--quiet"]
-        for o in SMALL + overrides:
-            cmd += ["--set", o]
+        cmd = sim_command(["-o", out], overrides)
         proc = subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True)
         self.addCleanup(lambda: proc.poll() is None and (proc.kill(), proc.wait()))
         return proc
