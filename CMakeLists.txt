@@ -38,6 +38,7 @@ endif()
 
 find_package(OpenMP REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)  # gzip-compressed LAMMPS dumps
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GSL REQUIRED)

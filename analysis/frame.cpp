@@ -1,10 +1,10 @@
 #include "frame.hpp"
 
-#include "granvdw/h5md_reader.hpp"
+#include "granvdw/trajectory_reader.hpp"
 
 namespace granvdw {
 
-Frame load_frame(const H5mdReader& reader, std::size_t index, double diameter) {
+Frame load_frame(const TrajectoryReader& reader, std::size_t index, double diameter) {
   Frame f;
   reader.positions(index, f.x, f.y, f.z);
   f.box = reader.box(index);

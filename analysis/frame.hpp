@@ -21,7 +21,7 @@ struct Frame {
 }  // namespace granvdw
 
 namespace granvdw {
-class H5mdReader;
+class TrajectoryReader;
 // Frame `index` of a trajectory, with the diameter to use for it.
-Frame load_frame(const H5mdReader& reader, std::size_t index, double diameter);
+Frame load_frame(const TrajectoryReader& reader, std::size_t index, double diameter);
 }  // namespace granvdw

@@ -4,14 +4,16 @@ add_library(granvdw_common
   src/h5md_units.cpp
   src/h5md_writer.cpp
   src/hdf5.cpp
+  src/lammps_dump_reader.cpp
   src/log.cpp
   src/neighbor_list.cpp
   src/params.cpp
   src/status_line.cpp
+  src/trajectory_reader.cpp
   src/xdmf_writer.cpp
 )
 target_include_directories(granvdw_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granvdw_common PUBLIC GRANVDW_VERSION="${PROJECT_VERSION}")
 target_include_directories(granvdw_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(granvdw_common PUBLIC ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX
+target_link_libraries(granvdw_common PUBLIC ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX ZLIB::ZLIB
                       PRIVATE tomlplusplus::tomlplusplus)

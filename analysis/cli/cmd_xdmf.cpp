@@ -44,7 +44,7 @@ void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
       std::filesystem::absolute(o.particles).lexically_relative(std::filesystem::absolute(xdmf_path).parent_path())
           .generic_string();
   // SI unless the trajectory's lengths have no unit (reduced units stay so).
-  const bool si = !xdmf::stored_length_unit(input.path()).empty();
+  const bool si = !input.reader().reduced_units();
   const std::string metre = si ? "m" : "1", metre_per_second = si ? "m s-1" : "1";
   io::ResultsFile out(o.particles);
   out.attribute("/", "source", input.path());
@@ -120,6 +120,9 @@ void run_xdmf(XdmfOptions o) {
     return;
   }
   const std::string out = o.output.empty() ? xdmf::path_beside(o.input.path) : o.output;
+  if (detect_format(o.input.path) != TrajectoryFormat::h5md)
+    fail(o.input.path, "is not HDF5: the XDMF of a trajectory points into its HDF5 datasets. With --particles FILE "
+                       "the positions and per-particle values go to FILE, which the XDMF then describes");
   const H5mdReader reader(o.input.path);
   std::vector<std::size_t> frames;
   try {

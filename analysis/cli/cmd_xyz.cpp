@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "granvdw/xdmf_writer.hpp"
 #include "io/extended_xyz.hpp"
 #include "io/number_format.hpp"
 #include "io/text_writer.hpp"
@@ -37,7 +36,7 @@ void run_xyz(const XyzOptions& o) {
   properties.push_back({"radius", 'R'});
   const std::string radius = number(input.diameter() / 2);
   // Lengths without a unit in the file stay in that unit (reduced).
-  const std::string units = xdmf::stored_length_unit(input.path()).empty() ? "reduced" : "SI";
+  const std::string units = input.reader().reduced_units() ? "reduced" : "SI";
 
   io::TextWriter xyz(o.output, ' ');
   xyz.set_columns(fields.size() + 3);  // species and id before, radius after

@@ -14,7 +14,6 @@
 
 #include "granvdw/error.hpp"
 #include "granvdw/version.hpp"
-#include "granvdw/xdmf_writer.hpp"
 #include "io/json_writer.hpp"
 #include "io/results_file.hpp"
 #include "io/table.hpp"
@@ -103,7 +102,7 @@ void write_observables_hdf5(const std::string& path, const TrajectoryInput& inpu
                             const TrajectoryObservables& obs) {
   io::ResultsFile out(path);
   // Lengths without a unit in the trajectory are not metres: no SI labels then.
-  if (xdmf::stored_length_unit(input.path()).empty()) out.use_reduced_units();
+  if (input.reader().reduced_units()) out.use_reduced_units();
   const AnalysisSettings& s = input.settings();
   out.attribute("/", "creator", std::string("granvdw-analyze ") + kVersion);
   out.attribute("/", "source", input.path());

@@ -2,6 +2,7 @@
 // The options every granvdw-analyze command shares: the trajectory, the frame
 // selection and the per-frame analysis settings (physics.md section 5).
 #include <CLI/CLI.hpp>
+#include <array>
 #include <string>
 
 #include "granvdw/usage.hpp"
@@ -13,13 +14,17 @@ struct InputOptions {
   std::string path;
   std::string frames = "-1";
   std::string diameter;  // empty: from the file's /parameters
+  std::string group;        // H5MD particles group; empty: the only one
+  std::string walls;        // "ZLO,ZHI" in the file's length unit; empty: from the file
+  std::string length_unit;  // a LAMMPS dump's; empty: its ITEM: UNITS, else reduced
   AnalysisSettings settings;
   int threads = 0;  // 0: OpenMP's default
   bool quiet = false;
 };
 
-// Adds the positional RUN.h5 and --frames, --diameter, --rc, --dc, --xi-min,
-// --threads, -q/--quiet to `command`, storing into `options`.
+// Adds the positional RUN.h5 and --frames, --diameter, --group, --walls,
+// --length-unit, --rc, --dc, --xi-min, --threads, -q/--quiet to `command`,
+// storing into `options`.
 void add_input_options(CLI::App& command, InputOptions& options);
 
 // A subcommand of `app` that reads a trajectory (add_input_options) and
@@ -36,5 +41,8 @@ CLI::Option* add_positive_option(CLI::App& command, const std::string& name, T& 
 // A length as given to --diameter: metres, or a number with an H5MD unit
 // ("70um", "0.07 mm"); throws granvdw::Error for anything else.
 double parse_length(const std::string& text, const std::string& where);
+
+// "ZLO,ZHI" as --walls takes it: two numbers, ZLO < ZHI; throws granvdw::Error.
+std::array<double, 2> parse_walls(const std::string& text, const std::string& where);
 
 }  // namespace granvdw

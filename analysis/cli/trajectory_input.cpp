@@ -21,12 +21,22 @@ std::optional<double> diameter_option(const InputOptions& o) {
   return parse_length(o.diameter, "--diameter");
 }
 
-double settle_diameter(const H5mdReader& reader, const std::string& option) {
+ReaderOptions reader_options(const InputOptions& o) {
+  ReaderOptions r;
+  r.group = o.group;
+  r.diameter = diameter_option(o);
+  if (!o.length_unit.empty()) r.length_unit = o.length_unit;
+  if (!o.walls.empty()) r.walls = parse_walls(o.walls, "--walls");
+  return r;
+}
+
+double settle_diameter(const TrajectoryReader& reader, const std::string& option) {
   const auto from_file = reader.diameter();
   if (reader.reduced_units()) return parse_length(option, "--diameter");  // lengths are in diameters
   if (option.empty()) {
     if (!from_file)
-      fail(reader.path(), "no /parameters/particles diameter in the file: give it with --diameter");
+      fail(reader.path(), "no particle diameter in the file (H5MD: /parameters/particles diameter; LAMMPS dump: "
+                          "a radius or diameter column): give it with --diameter");
     return *from_file;
   }
   const double d = parse_length(option, "--diameter");
@@ -39,18 +49,18 @@ double settle_diameter(const H5mdReader& reader, const std::string& option) {
 }  // namespace
 
 TrajectoryInput::TrajectoryInput(const InputOptions& options)
-    : options_(options), reader_(options.path, "all", diameter_option(options)) {
+    : options_(options), reader_(open_trajectory(options.path, reader_options(options))) {
   io::protect_input(options.path);
   log::set_quiet(options.quiet);
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  for (const std::string& w : reader_.warnings()) log::warn(w);
-  if (reader_.n_frames() == 0) fail(path(), "no complete frame to analyse");
+  for (const std::string& w : reader_->warnings()) log::warn(w);
+  if (reader_->n_frames() == 0) fail(path(), "no complete frame to analyse");
   try {
-    frames_ = select_frames(options.frames, reader_.n_frames());
+    frames_ = select_frames(options.frames, reader_->n_frames());
   } catch (const Error& e) {
     fail(path(), e.what());
   }
-  diameter_ = settle_diameter(reader_, options.diameter);
+  diameter_ = settle_diameter(*reader_, options.diameter);
 }
 
 void TrajectoryInput::analyse(const Visitor& visit) const {
@@ -72,7 +82,7 @@ void TrajectoryInput::analyse(const Visitor& visit) const {
   const double t = progress.elapsed();
   char line[160];
   std::snprintf(line, sizeof line, "analysed %zu frame(s) of %zu particles in %.2f s (%.2f frames/s)",
-                frames_.size(), reader_.n_particles(), t,
+                frames_.size(), reader_->n_particles(), t,
                 t > 0 ? static_cast<double>(frames_.size()) / t : 0.0);
   log::info(line);
 }

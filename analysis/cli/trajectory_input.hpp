@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "frame.hpp"
-#include "granvdw/h5md_reader.hpp"
+#include <memory>
+
+#include "granvdw/trajectory_reader.hpp"
 #include "options.hpp"
 #include "pipeline.hpp"
 
@@ -22,13 +24,13 @@ class TrajectoryInput {
   // empty or no diameter is known.
   explicit TrajectoryInput(const InputOptions& options);
 
-  const std::string& path() const { return reader_.path(); }
-  const H5mdReader& reader() const { return reader_; }
+  const std::string& path() const { return reader_->path(); }
+  const TrajectoryReader& reader() const { return *reader_; }
   const std::vector<std::size_t>& frames() const { return frames_; }  // file frame indices
   double diameter() const { return diameter_; }                       // m
   const AnalysisSettings& settings() const { return options_.settings; }
 
-  Frame load(std::size_t index) const { return load_frame(reader_, index, diameter_); }
+  Frame load(std::size_t index) const { return load_frame(*reader_, index, diameter_); }
 
   using Visitor = std::function<void(std::size_t index, const Frame&, const FrameAnalysis&)>;
   // Every selected frame in order, with a progress line; errors of the
@@ -37,7 +39,7 @@ class TrajectoryInput {
 
  private:
   InputOptions options_;
-  H5mdReader reader_;
+  std::unique_ptr<TrajectoryReader> reader_;
   std::vector<std::size_t> frames_;
   double diameter_ = 0;
 };

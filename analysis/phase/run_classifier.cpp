@@ -7,7 +7,7 @@
 #include "frame.hpp"
 #include "granvdw/config.hpp"
 #include "granvdw/error.hpp"
-#include "granvdw/h5md_reader.hpp"
+#include "granvdw/trajectory_reader.hpp"
 #include "granvdw/params.hpp"
 #include "phase/frame_spacing.hpp"
 #include "phase/steady_state.hpp"
@@ -16,7 +16,7 @@ namespace granvdw {
 namespace {
 
 // The potential energy is the sum of the stored parts that exist.
-std::optional<Series> potential_energy(const H5mdReader& r) {
+std::optional<Series> potential_energy(const TrajectoryReader& r) {
   std::optional<Series> sum;
   for (const char* part : {"elastic_energy", "vdw_energy", "gravity_energy"}) {
     if (!r.has_series(part)) continue;
@@ -33,7 +33,7 @@ std::optional<Series> potential_energy(const H5mdReader& r) {
   return sum;
 }
 
-Steadiness test_steadiness(const H5mdReader& r, const std::optional<Config>& config) {
+Steadiness test_steadiness(const TrajectoryReader& r, const std::optional<Config>& config) {
   Steadiness out;
   std::vector<std::pair<const char*, Series>> series;
   if (r.has_series("kinetic_energy")) series.emplace_back("kinetic energy", r.series("kinetic_energy"));
@@ -99,7 +99,10 @@ void RunClassifier::compute(const std::string& path) {
   warnings_.clear();
   frame_steps_.clear();
   parameters_ = {};
-  const H5mdReader reader(path, "all", options_.diameter);  // the length unit of a file in reduced units
+  ReaderOptions how;
+  how.diameter = options_.diameter;  // the length unit of a file in reduced units
+  const auto opened = open_trajectory(path, how);
+  const TrajectoryReader& reader = *opened;
   warnings_ = reader.warnings();
   if (reader.n_frames() == 0) fail(path, "holds no complete frame");
 

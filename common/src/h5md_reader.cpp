@@ -140,11 +140,14 @@ void cuboid_row(const std::vector<double>& v, std::size_t k, std::size_t width, 
 
 }  // namespace
 
-H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::optional<double> length_unit)
-    : path_(path), group_(group), base_("particles/" + group) {
+H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::optional<double> length_unit,
+                       std::optional<std::array<double, 2>> walls)
+    : path_(path), group_(group) {
   h5::silence_errors();
   open_file();
   if (!h5::exists(file_, "h5md")) warnings_.push_back(path + ": no /h5md group; reading it anyway");
+  choose_group();
+  base_ = "particles/" + group_;
 
   const std::string object = "/" + base_ + "/position";
   Id pos = h5::open_group(file_, base_ + "/position", path);
@@ -174,9 +177,17 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
   steps_.resize(frames);
   times_.resize(frames);
   read_units(value, length_unit);
+  if (walls) {
+    given_walls_ = std::array<double, 2>{(*walls)[0] * length_scale_, (*walls)[1] * length_scale_};
+    if (!((*given_walls_)[1] > (*given_walls_)[0]) || !std::isfinite((*given_walls_)[0]) ||
+        !std::isfinite((*given_walls_)[1]))
+      fail(path, "the walls given (--walls) must be finite with ZLO < ZHI");
+  }
   read_velocity();
   read_box();
-  read_walls();
+  if (given_walls_ && h5::exists(file_, "observables/wall_position/value"))
+    warnings_.push_back(path + ": the walls given (--walls) replace /observables/wall_position");
+  if (!given_walls_) read_walls();
 
   if (h5::exists(file_, "parameters/particles")) {
     Id pg = h5::open_group(file_, "parameters/particles", path);
@@ -196,7 +207,7 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
   drop_unwritten_last_frame();
   // Without walls the box faces bound z; writers differ in where the box
   // starts, so take [0, Lz] unless the particles sit in [-Lz/2, Lz/2].
-  if (!has_walls() && !steps_.empty()) {
+  if (!has_walls() && !given_walls_ && !steps_.empty()) {
     std::vector<double> x, y, z;
     read_frame("position", 0, x, y, z);
     const double lz = box(0).lz();
@@ -223,6 +234,33 @@ void H5mdReader::open_file() {
                 "HDF5_USE_FILE_LOCKING=FALSE in the environment (a read-only view; the last frame may be "
                 "incomplete and is then skipped). HDF5 said: " + reason);
   fail(path_, "cannot open HDF5 file: " + reason);
+}
+
+void H5mdReader::choose_group() {
+  if (!h5::exists(file_, "particles")) fail(path_, "no /particles group: not an H5MD trajectory");
+  Id particles = h5::open_group(file_, "particles", path_);
+  std::vector<std::string> groups;
+  H5G_info_t info{};
+  if (H5Gget_info(particles, &info) < 0) fail(path_ + ": /particles", "cannot list: " + h5::last_error());
+  for (hsize_t k = 0; k < info.nlinks && k < 4096; ++k) {
+    const ssize_t len = H5Lget_name_by_idx(particles, ".", H5_INDEX_NAME, H5_ITER_INC, k, nullptr, 0, H5P_DEFAULT);
+    if (len <= 0) continue;
+    std::string name(static_cast<std::size_t>(len) + 1, '\0');
+    H5Lget_name_by_idx(particles, ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(), name.size(), H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(len));
+    if (Id g(H5Gopen2(particles, name.c_str(), H5P_DEFAULT)); g.valid()) groups.push_back(name);
+  }
+  std::string list;
+  for (const std::string& g : groups) list += (list.empty() ? "" : ", ") + g;
+  if (!group_.empty()) {
+    if (std::find(groups.begin(), groups.end(), group_) == groups.end())
+      fail(path_, "no particles group '" + group_ + "' (--group); the file has: " + (list.empty() ? "none" : list));
+    return;
+  }
+  if (groups.empty()) fail(path_, "/particles holds no group of particles");
+  if (groups.size() > 1)
+    fail(path_, "has several particles groups (" + list + "): choose one with --group");
+  group_ = groups.front();
 }
 
 void H5mdReader::read_units(hid_t value, std::optional<double> length_unit) {
@@ -284,8 +322,9 @@ void H5mdReader::read_box() {
       if (s != "periodic" && s != "none") fail(at, "boundary '" + s + "' is neither 'periodic' nor 'none'");
     if (b[0] != "periodic" || b[1] != "periodic")
       fail(at, "x and y must be periodic for this slab geometry (boundary " + b[0] + ", " + b[1] + ", " + b[2] + ")");
-    if (b[2] == "periodic")
-      fail(at, "is periodic in z: the slab analysis needs walls bounding z (boundary 'none' in z)");
+    if (b[2] == "periodic" && !given_walls_)
+      fail(at, "is periodic in z: the slab analysis needs walls bounding z (boundary 'none' in z), or give "
+               "their planes with --walls ZLO,ZHI");
   }
   std::vector<double> e;
   std::vector<hsize_t> dims;
@@ -397,23 +436,12 @@ void H5mdReader::positions(std::size_t frame, std::vector<double>& x, std::vecto
   if (frame >= n_frames()) fail(path_, "frame " + std::to_string(frame) + " out of range (" +
                                            std::to_string(n_frames()) + " frames)");
   read_frame("position", frame, x, y, z);
-  const Box b = box(frame);
-  const std::string where = path_ + ": /" + base_ + "/position frame " + std::to_string(frame);
-  // Soft contacts overlap walls by a few percent of d; allow a margin of 5 %
-  // of the gap before calling a particle lost.
-  const double tol = 0.05 * b.lz();
   for (std::size_t i = 0; i < n_; ++i) {
     x[i] *= length_scale_;
     y[i] *= length_scale_;
     z[i] *= length_scale_;
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i]))
-      fail(where, "particle " + std::to_string(i) + " has a non-finite coordinate");
-    if (z[i] < b.zlo - tol || z[i] > b.zhi + tol)
-      fail(where, "particle " + std::to_string(i) + " at z = " + std::to_string(z[i]) +
-                      " lies outside the walls [" + std::to_string(b.zlo) + ", " + std::to_string(b.zhi) + "]");
-    x[i] = Box::wrap(x[i], b.lx);
-    y[i] = Box::wrap(y[i], b.ly);
   }
+  check_and_wrap(box(frame), x, y, z, path_ + ": /" + base_ + "/position frame " + std::to_string(frame));
 }
 
 void H5mdReader::velocities(std::size_t frame, std::vector<double>& vx, std::vector<double>& vy,
@@ -443,7 +471,10 @@ Box H5mdReader::box(std::size_t frame) const {
   b.ly = edges_[3 * row + 1];
   b.zlo = z_origin_;
   b.zhi = z_origin_ + edges_[3 * row + 2];
-  if (has_walls()) {
+  if (given_walls_) {
+    b.zlo = (*given_walls_)[0];
+    b.zhi = (*given_walls_)[1];
+  } else if (has_walls()) {
     auto it = std::lower_bound(wall_steps_.begin(), wall_steps_.end(), s);
     if (it == wall_steps_.end() || *it != s) no_row("/observables/wall_position");
     const std::size_t k = static_cast<std::size_t>(it - wall_steps_.begin());

@@ -3,6 +3,7 @@
 // Errors name the file, the dataset and the frame at fault; what it cannot
 // analyse (a periodic or triclinic box, an unknown unit, a missing filter, a
 // wrong shape) is refused with the reason.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,53 +12,50 @@
 #include "granvdw/box.hpp"
 #include "granvdw/h5md_units.hpp"
 #include "granvdw/hdf5.hpp"
+#include "granvdw/trajectory_reader.hpp"
 
 namespace granvdw {
 
-struct Series {
-  std::vector<std::int64_t> step;
-  std::vector<double> time;   // s when the file gives a time unit
-  std::vector<double> value;  // rows x width, row-major
-  int width = 1;
-};
-
-class H5mdReader {
+class H5mdReader final : public TrajectoryReader {
  public:
-  // `length_unit`: metres per length of a file whose positions carry no unit
-  // (reduced units, lengths in particle diameters); such a file is refused
-  // without it. Files with a length unit ignore it.
-  explicit H5mdReader(const std::string& path, const std::string& group = "all",
-                      std::optional<double> length_unit = {});
+  // `group`: the particles group; empty: the file's only one (several are an
+  // error listing them). `length_unit`: metres per length of a file whose
+  // positions carry no unit (reduced units, lengths in particle diameters);
+  // such a file is refused without it. Files with a length unit ignore it.
+  // `walls`: the wall planes in the file's length unit, instead of
+  // /observables/wall_position or the box faces; a box periodic in z is
+  // accepted then (MDAnalysis writes every box periodic).
+  explicit H5mdReader(const std::string& path, const std::string& group = "",
+                      std::optional<double> length_unit = {}, std::optional<std::array<double, 2>> walls = {});
 
-  const std::string& path() const { return path_; }
-  std::size_t n_particles() const { return n_; }
-  // Complete frames: a truncated or unwritten last frame of a killed run is
-  // dropped (see warnings()).
-  std::size_t n_frames() const { return steps_.size(); }
-  std::int64_t step(std::size_t frame) const { return steps_.at(frame); }
-  double time(std::size_t frame) const { return times_.at(frame); }
-  bool has_velocities() const { return has_velocity_; }
-  bool reduced_units() const { return reduced_; }  // lengths were given in units of `length_unit`
+  const std::string& path() const override { return path_; }
+  const std::string& group() const { return group_; }
+  std::size_t n_particles() const override { return n_; }
+  std::size_t n_frames() const override { return steps_.size(); }
+  std::int64_t step(std::size_t frame) const override { return steps_.at(frame); }
+  double time(std::size_t frame) const override { return times_.at(frame); }
+  bool has_velocities() const override { return has_velocity_; }
+  bool reduced_units() const override { return reduced_; }  // lengths were given in units of `length_unit`
 
-  // Positions in metres; throws on NaN or a particle outside the walls.
   void positions(std::size_t frame, std::vector<double>& x, std::vector<double>& y,
-                 std::vector<double>& z) const;
+                 std::vector<double>& z) const override;
   void velocities(std::size_t frame, std::vector<double>& vx, std::vector<double>& vy,
-                  std::vector<double>& vz) const;  // m/s
+                  std::vector<double>& vz) const override;
   // Periodic edges (of that frame when the box is time-dependent) and the
-  // wall planes at that frame: /observables/wall_position when present, else
-  // the box faces in z.
-  Box box(std::size_t frame) const;
+  // wall planes at that frame: the `walls` given, else
+  // /observables/wall_position when present, else the box faces in z.
+  Box box(std::size_t frame) const override;
   bool has_walls() const { return !wall_steps_.empty(); }
 
-  std::optional<double> diameter() const { return diameter_; }  // from /parameters, m
-  std::optional<std::string> config_text() const { return config_; }
-  bool has_series(const std::string& name) const;
-  Series series(const std::string& name) const;
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::optional<double> diameter() const override { return diameter_; }  // from /parameters, m
+  std::optional<std::string> config_text() const override { return config_; }
+  bool has_series(const std::string& name) const override;
+  Series series(const std::string& name) const override;
+  const std::vector<std::string>& warnings() const override { return warnings_; }
 
  private:
   void open_file();
+  void choose_group();
   void read_units(hid_t position_value, std::optional<double> length_unit);
   void read_velocity();
   void read_box();
@@ -82,6 +80,7 @@ class H5mdReader {
   double z_origin_ = 0;
   std::vector<std::int64_t> wall_steps_;
   std::vector<double> walls_;
+  std::optional<std::array<double, 2>> given_walls_;  // m
   std::optional<double> diameter_;
   std::optional<std::string> config_;
   std::vector<std::string> warnings_;

@@ -19,3 +19,15 @@ add_test(NAME analyze_h5md_corpus
 set_tests_properties(analyze_h5md_corpus PROPERTIES ENVIRONMENT
   "GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;\
 GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+# Other programs' trajectories: LAMMPS text dumps (fixtures from a real lmp
+# run; lmp run again where installed) and MDAnalysis's H5MDWriter, each against
+# our own H5MD of the same frames.
+foreach(name lammps_dump mdanalysis_h5md)
+  add_test(NAME analyze_${name}
+           COMMAND ${PYTHON3_DEBIAN} -m unittest -v test_${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(analyze_${name} PROPERTIES ENVIRONMENT
+    "GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;\
+GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endforeach()
