@@ -35,7 +35,9 @@ std::string length_text(const py::object& value) {
 
 class Trajectory {
  public:
-  Trajectory(const std::string& path, const py::object& diameter) : input_(options(path, diameter)) {}
+  Trajectory(const std::string& path, const py::object& diameter, const std::string& group, const py::object& walls,
+             const std::optional<std::string>& length_unit)
+      : input_(options(path, diameter, group, walls, length_unit)) {}
 
   std::size_t size() const { return input_.reader().n_frames(); }
   const TrajectoryInput& input() const { return input_; }
@@ -61,11 +63,19 @@ class Trajectory {
   }
 
  private:
-  static InputOptions options(const std::string& path, const py::object& diameter) {
+  static InputOptions options(const std::string& path, const py::object& diameter, const std::string& group,
+                              const py::object& walls, const std::optional<std::string>& length_unit) {
     InputOptions o;
     o.path = path;
     o.frames = ":";
     o.diameter = length_text(diameter);
+    o.group = group;
+    if (!walls.is_none()) {  // as --walls takes them
+      const auto w = walls.cast<std::pair<double, double>>();
+      o.walls = shortest(w.first) + "," + shortest(w.second);
+      parse_walls(o.walls, "walls");
+    }
+    if (length_unit) o.length_unit = *length_unit;
     o.quiet = true;
     return o;
   }
@@ -116,7 +126,7 @@ py::object classify(const std::string& path, std::size_t last, std::int64_t spac
 }  // namespace
 
 void bind_trajectory(py::module_& m) {
-  py::class_<Trajectory>(m, "Trajectory", R"(An H5MD trajectory, read as granvdw-analyze reads it.
+  py::class_<Trajectory>(m, "Trajectory", R"(A trajectory (H5MD or LAMMPS dump), read as granvdw-analyze reads it.
 
 Made by granvdw.open(path). len() is the number of complete frames;
 traj[i] (negative i counts from the end; iteration works) is the (N, 3)
@@ -170,13 +180,25 @@ float64 positions of frame i in metres, x and y wrapped into the box.)")
 
   m.def(
       "open",
-      [](const std::string& path, const py::object& diameter) { return std::make_unique<Trajectory>(path, diameter); },
-      py::arg("path"), py::kw_only(), py::arg("diameter") = py::none(),
-      R"(Open an H5MD trajectory (granvdw-sim's or any H5MD 1.1 file the CLI reads).
+      [](const std::string& path, const py::object& diameter, const std::string& group, const py::object& walls,
+         const std::optional<std::string>& length_unit) {
+        return std::make_unique<Trajectory>(path, diameter, group, walls, length_unit);
+      },
+      py::arg("path"), py::kw_only(), py::arg("diameter") = py::none(), py::arg("group") = "",
+      py::arg("walls") = py::none(), py::arg("length_unit") = py::none(),
+      R"(Open a trajectory as the CLI does: H5MD (granvdw-sim's or any H5MD 1.1
+file) or a LAMMPS text dump (dump custom / dump atom, plain or gzip), told
+apart by content. Frames come in metres, sorted by id for a dump.
 
-diameter  the CLI's --diameter: metres (float) or text with a unit ("70um");
-          needed when the file stores none, and the length unit of a file
-          in reduced units. Raises granvdw.Error naming the file.)");
+diameter     the CLI's --diameter: metres (float) or text with a unit
+             ("70um"); needed when the file stores none, and the length
+             unit of a file in reduced units (LAMMPS units lj).
+group        --group: the H5MD particles group (default: the only one).
+walls        --walls: (z_lo, z_hi) in the file's length unit, instead of
+             the box bounds in z.
+length_unit  --length-unit: a dump's length unit ("m", "um") or LAMMPS
+             units style ("si", "micro"); default its ITEM: UNITS.
+Raises granvdw.Error naming the file (and frame and line of a dump).)");
 
   m.def("classify", &classify, py::arg("path"), py::kw_only(), py::arg("last") = 20, py::arg("spacing") = 1000000,
         py::arg("min_frames") = 3, py::arg("from_step") = py::none(), py::arg("diameter") = py::none(),

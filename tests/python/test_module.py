@@ -193,6 +193,63 @@ class ModuleTest(unittest.TestCase):
             granvdw.FrameAnalysis(box, 0.1, rc=-1)
 
 
+class DumpTrajectory(unittest.TestCase):
+    """granvdw.open on a LAMMPS dump (the CLI test's fixture): frames in metres,
+    sorted by id, the CLI's per-particle numbers."""
+    DUMP = os.path.join(SOURCE, "tests", "analysis", "cli", "lammps", "custom.dump")
+
+    def frames(self):
+        with open(self.DUMP) as f:
+            lines = f.read().splitlines()
+        starts = [i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")]
+        n = int(lines[starts[0] - 5])
+        out = []
+        for s in starts:
+            rows = np.array([[float(v) for v in line.split()] for line in lines[s + 1:s + 1 + n]])
+            rows = rows[np.argsort(rows[:, 1])]  # columns z id radius x type y
+            xyz = rows[:, [3, 5, 0]]
+            edge = float(lines[s - 3].split()[1])  # x and y: [0, L)
+            for a in (0, 1):  # LAMMPS wraps at reneighbouring only; Box::wrap
+                w = np.fmod(xyz[:, a], edge)
+                xyz[:, a] = np.where(w < 0, w + edge, w)
+            out.append(xyz)
+        return out
+
+    def test_frames_in_metres_sorted_by_id(self):
+        t = granvdw.open(self.DUMP)  # ITEM: UNITS si: already metres
+        frames = self.frames()
+        self.assertEqual(len(t), 3)
+        np.testing.assert_array_equal(t.steps, [0, 300, 600])
+        np.testing.assert_allclose(t.times, [0, 3e-6, 6e-6], rtol=1e-12)
+        self.assertEqual(t.diameter, 2 * 3.5e-05)
+        self.assertEqual(t.n_particles, 54)
+        for k, want in enumerate(frames):
+            np.testing.assert_array_equal(t[k], want)
+        self.assertEqual(t.walls(0), (0.0, 2.4748749999999996e-04))
+        um = granvdw.open(self.DUMP, length_unit="um")  # the numbers as micrometres
+        np.testing.assert_array_equal(um[0], frames[0] * 1e-6)
+        walled = granvdw.open(self.DUMP, walls=(-1e-5, 3e-4))
+        self.assertEqual(walled.walls(2), (-1e-5, 3e-4))
+
+    def test_same_numbers_as_the_cli(self):
+        t = granvdw.open(self.DUMP)
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "p.csv")
+            run([ANALYZE, "particles", self.DUMP, "--frames", "-1", "-q", "-o", out])
+            cli = np.genfromtxt(out, delimiter=",", names=True)
+        a = granvdw.FrameAnalysis(t.box(-1), t.diameter).compute(t[-1])
+        np.testing.assert_array_equal(a.q6, cli["q6"])
+        np.testing.assert_array_equal(a.phi_loc, cli["phi_loc"])
+
+    def test_errors_name_file_and_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "bad.dump")
+            with open(self.DUMP) as f, open(bad, "w") as g:
+                g.write(f.read().replace("ITEM: ATOMS z id", "ITEM: ATOMS z num"))
+            with self.assertRaisesRegex(granvdw.Error, "bad.dump: timestep 0, line 13: .* no 'id' column"):
+                granvdw.open(bad)
+
+
 class LiveTrajectory(unittest.TestCase):
     def test_opens_a_run_that_is_still_writing(self):
         # The simulator writes in HDF5 SWMR mode: no environment setting needed.
