@@ -11,7 +11,7 @@ seconds=${FUZZ_SECONDS:-60}
 build=build-fuzz
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -DGRANVDW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build" -j"$(nproc)" --target fuzz_config fuzz_h5md_reader fuzz_h5md_raw >/dev/null
+cmake --build "$build" -j"$(nproc)" --target fuzz_config fuzz_h5md_reader fuzz_h5md_raw fuzz_lammps_dump >/dev/null
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0}
 artifacts="$build/artifacts"
@@ -32,12 +32,14 @@ fuzz() {  # target seeds
 }
 fuzz fuzz_config corpus-config
 fuzz fuzz_h5md_reader corpus-h5md-struct
+fuzz fuzz_lammps_dump corpus-lammps
 
 # The crashes found so far, each fixed: run once (no fuzzing).
 for f in tests/fuzz/regressions/*; do
   case "$f" in
     *.toml) target=fuzz_config ;;
     *.h5md) target=fuzz_h5md_raw ;;
+    *.dump) target=fuzz_lammps_dump ;;
     *) target=fuzz_h5md_reader ;;
   esac
   if ! "$build/tests/fuzz/$target" -timeout=30 "$f" >"$build/regression.log" 2>&1; then
@@ -46,5 +48,5 @@ for f in tests/fuzz/regressions/*; do
     status=1
   fi
 done
-if ((status == 0)); then echo "fuzz: 2 targets, $(ls tests/fuzz/regressions | wc -l) regressions: no finding"; fi
+if ((status == 0)); then echo "fuzz: 3 targets, $(ls tests/fuzz/regressions | wc -l) regressions: no finding"; fi
 exit $status
