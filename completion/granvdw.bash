@@ -39,7 +39,7 @@ _granvdw_analyze() {
   case $prev in
     -o | --output | --particles | --markdown | --boundary) _granvdw_files '*.*'; return ;;
     --csv) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
-    --frames | --diameter | --rc | --dc | --xi-min | --threads | --bins | --rdf-max | --rdf-bins | --x-bin | --z-bin) return ;;
+    --frames | --diameter | --group | --walls | --length-unit | --rc | --dc | --xi-min | --threads | --bins | --rdf-max | --rdf-bins | --x-bin | --z-bin) return ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$(_granvdw_help_options "${COMP_WORDS[0]}" "$sub")" -- "$cur"))
@@ -48,7 +48,7 @@ _granvdw_analyze() {
   elif [[ $sub == predict ]]; then
     _granvdw_files '*.toml'
   else
-    _granvdw_files '*.h5'
+    _granvdw_files '*.@(h5|h5md|dump|lammpstrj|atom|gz)'  # H5MD or a LAMMPS dump
   fi
 }
 
