@@ -65,8 +65,10 @@ class Lines {
   Lines(gzFile f, const std::string& path) : f_(f), path_(path) {}
 
   // False at the end of the file (or of a gzip stream cut short: cut()).
+  // A last line without its newline is returned, and unterminated() says so.
   bool next(std::string& line) {
     line.clear();
+    unterminated_ = false;
     char buf[65536];
     while (true) {
       if (!gzgets(f_, buf, sizeof buf)) {
@@ -75,6 +77,7 @@ class Lines {
         if (err == Z_BUF_ERROR) cut_ = true;  // "unexpected end of file"
         else if (err != Z_OK) fail(path_, "unreadable after line " + std::to_string(line_) + " (gzip data corrupt?): " + msg);
         if (line.empty()) return false;
+        unterminated_ = true;
         break;
       }
       line += buf;
@@ -86,6 +89,7 @@ class Lines {
   }
   std::size_t number() const { return line_; }
   bool cut() const { return cut_; }
+  bool unterminated() const { return unterminated_; }
   z_off_t tell() const { return gztell(f_); }
   void seek(z_off_t offset, std::size_t line) {
     if (gzseek(f_, offset, SEEK_SET) != offset) {
@@ -99,7 +103,7 @@ class Lines {
   gzFile f_;
   const std::string& path_;
   std::size_t line_ = 0;
-  bool cut_ = false;
+  bool cut_ = false, unterminated_ = false;
 };
 
 // A frame that the file ends inside of.
@@ -281,6 +285,11 @@ void LammpsDumpReader::index(const ReaderOptions& options) {
         if (line.rfind("ITEM:", 0) == 0)
           fail(at(), "the frame holds " + std::to_string(i) + " atom lines, not the " + std::to_string(n) +
                          " its NUMBER OF ATOMS says (next item found: '" + shown(line) + "')");
+        // A dump being written ends inside a line.
+        if (in.unterminated())
+          throw Truncated{"the file ends inside line " + std::to_string(in.number()) + " (atom " +
+                          std::to_string(i + 1) + " of " + std::to_string(n) + ", no newline)" +
+                          (in.cut() ? " (the gzip stream is cut short)" : "")};
       }
       frames_.push_back(f);
       frame_at.clear();

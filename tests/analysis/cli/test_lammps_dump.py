@@ -212,9 +212,13 @@ def fixture_lines():
         return f.read().splitlines()
 
 
-def write_lines(path, lines):
+def write_text(path, text):
     with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write(text)
+
+
+def write_lines(path, lines):
+    write_text(path, "\n".join(lines) + "\n")
 
 
 def edited(fn):
@@ -287,6 +291,9 @@ CASES = [
      edited(lambda ls: ls[:frame_start(ls, 2) + 9 + 20]), PARTICLES, 0,
      "timestep 600: the file ends (line 163) where atom 21 of 54 should follow (a running or killed run?); "
      "that last frame skipped"),
+    ("last frame ends inside a line (LAMMPS still writing)",
+     lambda path: write_text(path, "\n".join(fixture_lines())[:-4]), PARTICLES, 0,
+     "timestep 600: the file ends inside line 197 (atom 54 of 54, no newline) (a running or killed run?)"),
     ("a frame short of atoms", edited(lambda ls: ls[:frame_start(ls, 1) - 10] + ls[frame_start(ls, 1) - 2:]),
      PARTICLES, 1, "custom.dump: timestep 0, line 60: the frame holds 46 atom lines, not the 54"),
     ("no id column", edited(lambda ls: [line.replace("ITEM: ATOMS z id", "ITEM: ATOMS z num") for line in ls]),
@@ -300,7 +307,7 @@ CASES = [
      PARTICLES, 1, "custom.dump: timestep 600, line 144: has 3 fields; the ATOMS line names 6"),
     ("gzip garbage", lambda path: gzip_garbage(path), PARTICLES, 1, "in.dump: gzip-compressed but unreadable"),
     ("gzip stream cut short (a running custom/gz dump)", lambda path: gzip_cut(path), PARTICLES, 0,
-     "in.dump: timestep 300: the file ends (line 106) where atom 29 of 54 should follow "
+     "in.dump: timestep 300: the file ends inside line 106 (atom 28 of 54, no newline) "
      "(the gzip stream is cut short)"),
     ("triclinic box", edited(lambda ls: [
         "ITEM: BOX BOUNDS xy xz yz pp pp ff" if line.startswith("ITEM: BOX") else
