@@ -9,21 +9,6 @@
 namespace granvdw {
 namespace {
 
-// Share of the step interval [t^n - dt/2, t^n + dt/2] spent in contact, for a
-// gap h at t^n changing at rate dh/dt. The dashpot force jumps from 0 to
-// mu v_n where contact starts and ends; charging it for the whole step (or
-// none) whenever the sample happens to fall inside (outside) makes the
-// restitution depend on the contact's phase relative to the time grid at
-// first order in dt (0.6 % at eps = 0.6, dt = 1e-6 s). Weighting the dashpot
-// impulse by this fraction restores second order. The spring is continuous
-// at h = 0 and needs no such care. Both outcomes are formed, so that vector
-// lanes can run it.
-inline double contact_fraction(double h, double rate, double dt) {
-  const double travel = std::fabs(rate) * dt;  // gap change over the step
-  const double whole = h < 0 ? 1.0 : 0.0, part = 0.5 - h / travel;
-  return 2 * std::fabs(h) >= travel ? whole : part;  // whole: no boundary within the step
-}
-
 // Clones for AVX-512 and AVX2 machines, picked at load time, and the portable
 // baseline: without FMA contraction every clone rounds alike, so the choice
 // does not change results.
@@ -126,12 +111,11 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
     const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
                       (vz[j] + hdt * pz[j] - uzi) * nz;
     const double frac = contact_fraction(h, vn, dt);
-    const double attract = vdw.force(h), spring = attract + stiff * h;  // -k delta
-    const double fn = (h < 0 ? spring : attract) + frac * mu * vn;
+    const double fn = normal_force(h, vn, frac, stiff, mu, vdw.force(h));
     fx[e] = fn * nx;
     fy[e] = fn * ny;
     fz[e] = fn * nz;
-    power[e] = frac * mu * vn * vn;
+    power[e] = dashpot_power(vn, frac, mu);
   }
 }
 
@@ -144,23 +128,24 @@ struct WallKernel {
 
 // Walls on particle i, near one: its force term and powers. Gap = distance
 // to the wall minus d/2; the dashpot acts on the particle's velocity
-// relative to the wall, weighted as for pairs.
+// relative to the wall, weighted as for pairs. The law's n points to the
+// wall: -z for the bottom one (so F_z = -F_n, v_n = -rel), +z for the top.
 void wall_contact(const WallKernel& k, std::size_t i, double gb, double gt) {
   double fz = 0, pw = 0, diss = k.p_diss[i];
-  const double rel = k.velocity - (k.vz[i] + k.hdt * k.pz[i]);
+  const double rel = k.velocity - (k.vz[i] + k.hdt * k.pz[i]);  // dz_top/dt, -dz_bottom/dt
   if (gb < k.near) {
     const double frac = contact_fraction(gb, rel, k.dt);
-    const double f = (gb < 0 ? -k.k * gb : 0.0) + frac * k.mu_wall * rel;
+    const double f = -normal_force(gb, -rel, frac, k.k, k.mu_wall, 0.0);
     fz += f;
     pw += f * k.velocity;
-    diss += frac * k.mu_wall * rel * rel;
+    diss += dashpot_power(-rel, frac, k.mu_wall);
   }
   if (gt < k.near) {
     const double frac = contact_fraction(gt, rel, k.dt);
-    const double f = (gt < 0 ? k.k * gt : 0.0) + frac * k.mu_wall * rel;
+    const double f = normal_force(gt, rel, frac, k.k, k.mu_wall, 0.0);
     fz += f;
     pw += f * k.velocity;
-    diss += frac * k.mu_wall * rel * rel;
+    diss += dashpot_power(rel, frac, k.mu_wall);
   }
   k.term[kTermLanes * i + 2] = fz;
   k.p_diss[i] = diss;
@@ -248,7 +233,7 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
                           ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
   const ContactKernel contacts{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
                                s.ax.data(), s.ay.data(), s.az.data(), w.lx,        w.ly,        ff.d,
-                               ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
+                               ff.contact.k, ff.contact.mu_pair, 0.5 * dt, dt,      ff.vdw.uniform()};
   const std::uint32_t* off = pairs.offset.data();
   const std::uint32_t* owner = vl.owner().data();
   const NeighborList& touching = vl.touching();
@@ -281,8 +266,8 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
   const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
-                         out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.k,
-                         ff.mu_wall, ff.near, 0.5 * dt, dt};
+                         out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.contact.k,
+                         ff.contact.mu_wall, ff.near, 0.5 * dt, dt};
   std::fill(out.p_wall.begin() + begin, out.p_wall.begin() + end, 0.0);
   const std::vector<std::uint32_t>& reached = vl.wall_rows();
   const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
@@ -326,15 +311,15 @@ Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList
       v += ff.vdw.energy(h);
       if (h < ff.vdw.h_cut && ff.vdw.model != VdwModel::off) ++b;
       if (h < 0) {
-        e += 0.5 * ff.k * h * h;
+        e += spring_energy(h, ff.contact.k);
         o = std::max(o, -h);
         ++c;
       }
     }
-    for (const double db : {r - (s.z[i] - w.zlo), r - (w.zhi - s.z[i])})
-      if (db > 0) {
-        e += 0.5 * ff.k * db * db;
-        o = std::max(o, db);
+    for (const double gap : {(s.z[i] - w.zlo) - r, (w.zhi - s.z[i]) - r})
+      if (gap < 0) {
+        e += spring_energy(gap, ff.contact.k);
+        o = std::max(o, -gap);
         ++cw;
       }
     el[i] = e;

@@ -1,18 +1,22 @@
 #pragma once
 // Force kernel: linear spring-dashpot contacts, Hamaker attraction, walls and
 // gravity over a half Verlet list, each pair evaluated once (physics.md 2.1-2.4).
+// The laws themselves, with their sign convention and sources, are in
+// granvdw/contact_law.hpp and granvdw/vdw.hpp; this file only arranges them.
 #include <algorithm>
 
 #include "chunks.hpp"
+#include "granvdw/contact_law.hpp"
 #include "granvdw/params.hpp"
+#include "granvdw/vdw.hpp"
 #include "state.hpp"
-#include "vdw.hpp"
 #include "verlet_list.hpp"
 
 namespace granvdw {
 
 struct ForceField {
-  double d = 0, m = 0, k = 0, mu = 0, mu_wall = 0;
+  double d = 0, m = 0;
+  ContactParams contact;
   // Gaps below which a pair may be in contact for part of the step (see
   // contact_fraction in forces.cpp): closing speeds up to 0.01 d per step,
   // 0.7 m/s at the defaults, 70 times the drive velocity. A faster pair
@@ -21,8 +25,8 @@ struct ForceField {
   double r_cut = 0;  // kernel range: the vdW range, at least d + near
   Vdw vdw;
   explicit ForceField(const Params& p)
-      : d(p.d), m(p.m), k(p.k), mu(p.mu_pair), mu_wall(p.mu_wall), near(0.01 * p.d),
-        r_cut(std::max(p.r_cut, p.d + near)), vdw(p) {}
+      : d(p.d), m(p.m), contact(p.contact), near(0.01 * p.d), r_cut(std::max(p.r_cut, p.d + near)),
+        vdw(p.vdw, p.d) {}
   ForceField() = default;
 };
 

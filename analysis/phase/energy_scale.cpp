@@ -12,15 +12,15 @@ double granular_temperature(const Params& p, double amplitude_d, double phi) {
   const double a_omega = amplitude_d * p.d * p.omega;
   const double e_vib = 0.5 * p.m * a_omega * a_omega;
   const double knudsen = (0.5 * p.d / (6 * phi)) / p.L;
-  return 2 * knudsen * e_vib / (1 - p.eps_pair * p.eps_pair);
+  return 2 * knudsen * e_vib / (1 - p.contact.eps_pair * p.contact.eps_pair);
 }
 
 void EnergyScaleMap::compute(const Params& p, std::vector<double> amplitudes_d, std::vector<double> fillings) {
-  if (p.vdw == VdwModel::off || !(p.U0 > 0))
+  if (p.vdw.model == VdwModel::off || !(p.vdw.U0 > 0))
     fail("energy scale", "the configuration has no van der Waals well (vdw.model = \"off\")");
   amplitudes_ = std::move(amplitudes_d);
   fillings_ = std::move(fillings);
-  u_vdw_ = p.U0;
+  u_vdw_ = p.vdw.U0;
   ln_ratio_.resize(amplitudes_.size() * fillings_.size());
   for (std::size_t j = 0; j < fillings_.size(); ++j)
     for (std::size_t i = 0; i < amplitudes_.size(); ++i)

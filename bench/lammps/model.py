@@ -1,8 +1,9 @@
 """The granvdw model (physics.md sections 1-3) in the terms a LAMMPS input needs.
 
 Reads the same TOML configuration and `--set section.key=value` overrides as
-granvdw-sim and derives the same quantities as common/src/params.cpp, so that
-both programs are driven from one source of parameters.
+granvdw-sim and derives the same quantities as common/src/params.cpp and the
+contact and vdW parts of common/include/granvdw/{contact_law,vdw}.hpp, so
+that both programs are driven from one source of parameters.
 """
 import math
 import tomllib

@@ -345,30 +345,30 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
   // Derived quantities, each blamed on the key touched last among those that set it.
   const Params p = derive(c);
   const auto tc_keys = {"contact.stiffness", "particles.density", "particles.diameter", "contact.restitution"};
-  k.need(std::isfinite(p.t_contact) && p.t_contact > 0, k.culprit("contact.restitution", tc_keys),
-         "gives no finite collision time t_c (" + shown(p.t_contact) + " s)");
+  k.need(std::isfinite(p.contact.t_contact) && p.contact.t_contact > 0, k.culprit("contact.restitution", tc_keys),
+         "gives no finite collision time t_c (" + shown(p.contact.t_contact) + " s)");
   {
     const std::string key = k.culprit("run.dt", tc_keys);
     char why[240];
     if (key == "run.dt")
       std::snprintf(why, sizeof why,
                     "dt = %g s gives only %.1f steps per collision (t_c = %.4g s); at most t_c/10 allowed", c.run.dt,
-                    p.steps_per_collision, p.t_contact);
+                    p.steps_per_collision, p.contact.t_contact);
     else
       std::snprintf(why, sizeof why,
                     "gives a collision time t_c = %.4g s, only %.1f steps of run.dt = %g s; at least 10 needed "
                     "(lower run.dt to %.3g s or below)",
-                    p.t_contact, p.steps_per_collision, c.run.dt, p.t_contact / 10);
+                    p.contact.t_contact, p.steps_per_collision, c.run.dt, p.contact.t_contact / 10);
     k.need(p.steps_per_collision >= 10, key, why);
   }
-  if (p.hamaker > 0)
-    k.need(std::isfinite(p.U0) && p.U0 > 0 && std::isfinite(p.A_shift) && p.A_shift > 0,
+  if (p.vdw.hamaker > 0)
+    k.need(std::isfinite(p.vdw.U0) && p.vdw.U0 > 0 && std::isfinite(p.vdw.A_s) && p.vdw.A_s > 0,
            k.culprit("vdw.hamaker", {"vdw.h0", "vdw.range", "vdw.shift_c"}),
-           "gives a well depth U0 = " + shown(p.U0) + " J and A_s = " + shown(p.A_shift) +
+           "gives a well depth U0 = " + shown(p.vdw.U0) + " J and A_s = " + shown(p.vdw.A_s) +
                " J m: both must be finite and positive");
   // A speed v compresses a contact by about v sqrt(m/k); beyond d/2 spheres
   // pass through each other and through the walls.
-  const double softness = std::sqrt(p.m / p.k);
+  const double softness = std::sqrt(p.m / p.contact.k);
   const auto body_keys = {"contact.stiffness", "particles.density", "particles.diameter"};
   {
     const double v = p.amplitude * p.omega;
@@ -405,15 +405,15 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
                   p.g, v, v * softness / p.d);
     k.need(v * softness <= 0.5 * p.d, k.culprit(k.culprit("gravity.g", {"box.lz"}), body_keys), why);
   }
-  if (p.hamaker > 0) {  // the attraction at contact against the spring
-    const double f = p.vdw == VdwModel::original ? p.hamaker * p.d / (24 * p.h0 * p.h0)
-                                                 : p.A_shift * p.shift_c * p.shift_c / (p.d * p.d);
+  if (p.vdw.hamaker > 0) {  // the attraction at contact against the spring
+    const double f = p.vdw.model == VdwModel::original ? p.vdw.hamaker * p.d / (24 * p.vdw.h0 * p.vdw.h0)
+                                                 : p.vdw.A_s * p.vdw.shift_c * p.vdw.shift_c / (p.d * p.d);
     char why[240];
     std::snprintf(why, sizeof why,
                   "gives a vdW force at contact of %g N, which the contact spring balances only at an overlap of "
                   "%.3g d (F/k); at most 1 d before centres cross",
-                  f, f / p.k / p.d);
-    k.need(f / p.k <= p.d, k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}),
+                  f, f / p.contact.k / p.d);
+    k.need(f / p.contact.k <= p.d, k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}),
            why);
   }
 }

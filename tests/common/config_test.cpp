@@ -24,17 +24,17 @@ TEST(Config, ThesisFileGivesThesisSystem) {
   const Params p = derive(c);
   EXPECT_EQ(p.n, 18090);
   EXPECT_NEAR(p.m, 1.598e-9, 0.001e-9);
-  EXPECT_NEAR(p.mu_pair, 1.340e-6, 0.001e-6);
-  EXPECT_NEAR(p.t_contact, 1.257e-4, 0.001e-4);
-  EXPECT_NEAR(p.eps_wall, 0.928, 0.0005);
-  EXPECT_NEAR(p.U0, 4.67e-15, 0.005e-15);
+  EXPECT_NEAR(p.contact.mu_pair, 1.340e-6, 0.001e-6);
+  EXPECT_NEAR(p.contact.t_contact, 1.257e-4, 0.001e-4);
+  EXPECT_NEAR(p.contact.eps_wall, 0.928, 0.0005);
+  EXPECT_NEAR(p.vdw.U0, 4.67e-15, 0.005e-15);
   EXPECT_EQ(c.vdw.model, VdwModel::shifted);
 }
 
 TEST(Config, WallRestitutionSetsItsOwnDashpot) {
   const Config c = parse_config("[contact]\nwall_restitution = 0.9\n", "t");
-  EXPECT_NEAR(derive(c).mu_wall, 1.895e-6, 0.001e-6);
-  EXPECT_NEAR(derive(c).eps_wall, 0.9, 1e-12);
+  EXPECT_NEAR(derive(c).contact.mu_wall, 1.895e-6, 0.001e-6);
+  EXPECT_NEAR(derive(c).contact.eps_wall, 0.9, 1e-12);
 }
 
 TEST(Config, OverridesApplyAfterTheFileAndAcceptBareWords) {

@@ -120,7 +120,7 @@ TEST(WallRestitution, DefaultWallDashpotGivesThesisValue) {
   // mu_w = mu_pair acting on the full mass: eps_w = 0.928 for eps = 0.9.
   Config c = test::isolated(0.9);
   c.system.n_particles = 1;
-  const double eps_w = derive(c).eps_wall;
+  const double eps_w = derive(c).contact.eps_wall;
   EXPECT_NEAR(eps_w, 0.928, 5e-4);
   c.contact.wall_restitution = eps_w;
   EXPECT_NEAR(wall_restitution(eps_w, 0.0), eps_w, 0.005 * eps_w);

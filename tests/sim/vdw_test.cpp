@@ -11,33 +11,33 @@ namespace {
 
 TEST(Vdw, WellDepthAndShiftedConstantMatchPhysicsMd) {
   const Params p = derive(test::isolated(0.9, VdwModel::shifted));
-  EXPECT_NEAR(p.U0, 4.67e-15, 0.01e-15);
-  const Vdw v(p);
+  EXPECT_NEAR(p.vdw.U0, 4.67e-15, 0.01e-15);
+  const Vdw v(p.vdw, p.d);
   // The shifted force integrates to U0 over [0, d/4] and stays constant in
   // overlap; the potential is continuous at contact and zero at the cut-off.
   double integral = 0;
   const int steps = 200000;
   for (int i = 0; i < steps; ++i) {
     // The force vanishes at h_cut itself; integrate up to just below it.
-    const double h0 = p.h_cut * i / steps, h1 = std::nextafter(p.h_cut * (i + 1) / steps, 0.0);
+    const double h0 = p.vdw.h_cut * i / steps, h1 = std::nextafter(p.vdw.h_cut * (i + 1) / steps, 0.0);
     integral += (h1 - h0) * (v.force(h0) + 4 * v.force(0.5 * (h0 + h1)) + v.force(h1)) / 6;
   }
-  EXPECT_NEAR(integral / p.U0, 1.0, 1e-9);
-  EXPECT_NEAR(v.energy(0) / p.U0, -1.0, 1e-12);
-  EXPECT_EQ(v.energy(p.h_cut), 0.0);
+  EXPECT_NEAR(integral / p.vdw.U0, 1.0, 1e-9);
+  EXPECT_NEAR(v.energy(0) / p.vdw.U0, -1.0, 1e-12);
+  EXPECT_EQ(v.energy(p.vdw.h_cut), 0.0);
   EXPECT_EQ(v.force(-1e-7), v.force(0));
-  EXPECT_NEAR(v.energy(-1e-8) - v.energy(0), -v.force(0) * 1e-8, 1e-12 * p.U0);
+  EXPECT_NEAR(v.energy(-1e-8) - v.energy(0), -v.force(0) * 1e-8, 1e-12 * p.vdw.U0);
 }
 
 TEST(Vdw, OriginalForceIntegratesToTheSameWell) {
   Config c = test::isolated(0.9, VdwModel::original);
   c.vdw.h0 = 1e-9;
   const Params p = derive(c);
-  const Vdw v(p);
-  EXPECT_NEAR(v.energy(0) / p.U0, -1.0, 1e-12);
-  EXPECT_NEAR(v.force(0), p.hamaker * p.d / (24 * p.h0 * p.h0), 1e-20);
-  EXPECT_NEAR(v.energy(2 * p.h0) - v.energy(p.h0), p.hamaker * p.d / 24 * (1 / p.h0 - 1 / (2 * p.h0)),
-              1e-9 * p.U0);
+  const Vdw v(p.vdw, p.d);
+  EXPECT_NEAR(v.energy(0) / p.vdw.U0, -1.0, 1e-12);
+  EXPECT_NEAR(v.force(0), p.vdw.hamaker * p.d / (24 * p.vdw.h0 * p.vdw.h0), 1e-20);
+  EXPECT_NEAR(v.energy(2 * p.vdw.h0) - v.energy(p.vdw.h0), p.vdw.hamaker * p.d / 24 * (1 / p.vdw.h0 - 1 / (2 * p.vdw.h0)),
+              1e-9 * p.vdw.U0);
 }
 
 // Two measures of the well depth a simulated approach from h = d/4 to contact
@@ -57,22 +57,22 @@ Captured captured_fraction(VdwModel model, double dt, double h0) {
   c.vdw.h0 = h0;
   c.run.dt = dt;
   const Params p = derive(c);
-  const Vdw v(p);
+  const Vdw v(p.vdw, p.d);
   const double v0 = 0.01;  // m/s closing speed, the drive velocity A omega at A = 0.46 d
-  Simulation sim(c, test::head_on_pair(p, p.h_cut * (1 - 1e-12), v0));
+  Simulation sim(c, test::head_on_pair(p, p.vdw.h_cut * (1 - 1e-12), v0));
   double h_prev = test::separation(sim.state(), p) - p.d, work = 0, sampled = 0;
   double h = h_prev;
   for (long n = 0; n < 100000000L; ++n) {
     sim.advance();
     const double h_next = test::separation(sim.state(), p) - p.d;
-    const double hi = std::min(0.5 * (h_prev + h), p.h_cut), lo = std::max(0.5 * (h + h_next), 0.0);
+    const double hi = std::min(0.5 * (h_prev + h), p.vdw.h_cut), lo = std::max(0.5 * (h + h_next), 0.0);
     if (hi > lo) work += v.force(h) * (hi - lo);
     if (h_next > 0) sampled += 0.5 * (v.force(h) + v.force(h_next)) * (h - h_next);
     if (h_next <= 0 && h <= 0) break;
     h_prev = h;
     h = h_next;
   }
-  return {work / p.U0, sampled / p.U0};
+  return {work / p.vdw.U0, sampled / p.vdw.U0};
 }
 
 TEST(Vdw, Table21CapturedWellDepth) {
@@ -107,12 +107,12 @@ struct Outcome {
 Outcome collide(double ke0_over_U0) {
   Config c = test::isolated(0.9, VdwModel::shifted);
   const Params p = derive(c);
-  const double mu_red = 0.5 * p.m, v0 = std::sqrt(2 * ke0_over_U0 * p.U0 / mu_red);
-  Simulation sim(c, test::head_on_pair(p, 0.5 * p.h_cut, v0));
+  const double mu_red = 0.5 * p.m, v0 = std::sqrt(2 * ke0_over_U0 * p.vdw.U0 / mu_red);
+  Simulation sim(c, test::head_on_pair(p, 0.5 * p.vdw.h_cut, v0));
   for (int n = 0; n < 200000; ++n) sim.advance();
   const State& s = sim.state();
   const double gap = test::separation(s, p) - p.d;
-  return {gap < p.h_cut, gap, std::fabs(s.vx[1] - s.vx[0])};
+  return {gap < p.vdw.h_cut, gap, std::fabs(s.vx[1] - s.vx[0])};
 }
 
 TEST(Vdw, SlowPairIsCapturedAndComesToRestInContact) {
@@ -120,7 +120,7 @@ TEST(Vdw, SlowPairIsCapturedAndComesToRestInContact) {
   const Outcome o = collide(0.1);
   EXPECT_TRUE(o.bound);
   EXPECT_LT(o.final_gap, 0.0) << "bound pair should end in (slight) overlap";
-  const double v0 = std::sqrt(2 * 0.1 * derive(test::isolated(0.9, VdwModel::shifted)).U0 /
+  const double v0 = std::sqrt(2 * 0.1 * derive(test::isolated(0.9, VdwModel::shifted)).vdw.U0 /
                               (0.5 * derive(test::isolated()).m));
   EXPECT_LT(o.final_speed, 1e-3 * v0);
 }
@@ -133,9 +133,9 @@ TEST(Vdw, FastPairEscapes) {
   // shifted well lowers the effective restitution slightly).
   const Params p = derive(test::isolated(0.9, VdwModel::shifted));
   const double ke_out = 0.5 * (0.5 * p.m) * o.final_speed * o.final_speed;
-  std::printf("escape: KE_out / U0 = %.4f (eps^2 (KE0 + U0) - U0 = 0.62)\n", ke_out / p.U0);
-  EXPECT_GT(ke_out, 0.3 * p.U0);
-  EXPECT_LT(ke_out, 0.62 * p.U0);
+  std::printf("escape: KE_out / U0 = %.4f (eps^2 (KE0 + U0) - U0 = 0.62)\n", ke_out / p.vdw.U0);
+  EXPECT_GT(ke_out, 0.3 * p.vdw.U0);
+  EXPECT_LT(ke_out, 0.62 * p.vdw.U0);
 }
 
 }  // namespace

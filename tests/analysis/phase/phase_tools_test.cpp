@@ -85,7 +85,7 @@ TEST(EnergyScale, MatchesThesisEquation36) {
   // H/6, a relative 3e-6).
   const Config c;
   const Params p = derive(c);
-  const double rho = c.particles.density, R = p.d / 2, eps = p.eps_pair;
+  const double rho = c.particles.density, R = p.d / 2, eps = p.contact.eps_pair;
   const double c0 = 4e-10 * std::numbers::pi * rho * p.omega * p.omega / (3 * p.L * (1 - eps * eps) * c.vdw.hamaker);
   EnergyScaleMap map;
   map.compute(p, {0.1, 0.46, 0.8}, {0.02, 0.16, 0.3});
