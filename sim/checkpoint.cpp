@@ -150,15 +150,16 @@ void validate_checkpoint(const std::string& path, const Checkpoint& c, const Par
   for (const auto& [name, v] : {std::pair{"ref_x", &c.ref_x}, {"ref_y", &c.ref_y}, {"ref_z", &c.ref_z}})
     for (std::size_t k = 0; k < n; ++k)
       if (!std::isfinite((*v)[k])) fail(path, particle(c, k) + " has a non-finite " + name);
-  const Drive drive{p.amplitude, p.omega, p.L};
-  const double t = static_cast<double>(s.step) * p.dt;
-  const double lo = drive.bottom(t) + (0.5 - kMaxOverlap) * p.d, hi = drive.top(t) - (0.5 - kMaxOverlap) * p.d;
+  const Drive drive{p.drive.amplitude, p.drive.omega, p.slab.L};
+  const double t = static_cast<double>(s.step) * p.run.dt;
+  const double margin = (0.5 - kMaxOverlap) * p.particles.d;
+  const double lo = drive.bottom(t) + margin, hi = drive.top(t) - margin;
   char buf[256];
   for (std::size_t k = 0; k < n; ++k) {
     // x and y are wrapped into [0, l); rounding may give l itself.
-    if (s.x[k] < 0 || s.x[k] > p.lx || s.y[k] < 0 || s.y[k] > p.ly) {
+    if (s.x[k] < 0 || s.x[k] > p.slab.lx || s.y[k] < 0 || s.y[k] > p.slab.ly) {
       std::snprintf(buf, sizeof buf, " at (x, y) = (%.6g, %.6g) m is outside the box [0, %.6g] x [0, %.6g] m",
-                    s.x[k], s.y[k], p.lx, p.ly);
+                    s.x[k], s.y[k], p.slab.lx, p.slab.ly);
       fail(path, particle(c, k) + buf);
     }
     if (s.z[k] < lo || s.z[k] > hi) {

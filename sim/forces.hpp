@@ -18,15 +18,15 @@ struct ForceField {
   double d = 0, m = 0;
   ContactParams contact;
   // Gaps below which a pair may be in contact for part of the step (see
-  // contact_fraction in forces.cpp): closing speeds up to 0.01 d per step,
+  // contact_fraction in contact_law.hpp): closing speeds up to 0.01 d per step,
   // 0.7 m/s at the defaults, 70 times the drive velocity. A faster pair
   // just falls back to plain sampling.
   double near = 0;
   double r_cut = 0;  // kernel range: the vdW range, at least d + near
   Vdw vdw;
   explicit ForceField(const Params& p)
-      : d(p.d), m(p.m), contact(p.contact), near(0.01 * p.d), r_cut(std::max(p.r_cut, p.d + near)),
-        vdw(p.vdw, p.d) {}
+      : d(p.particles.d), m(p.particles.m), contact(p.contact), near(0.01 * d), r_cut(std::max(p.r_cut, d + near)),
+        vdw(p.vdw, d) {}
   ForceField() = default;
 };
 

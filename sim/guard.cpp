@@ -24,7 +24,7 @@ std::optional<std::string> find_fault(const Simulation& sim) {
   // Rare: find who, through the same list the measurement used.
   const State& s = sim.state();
   const Box box = sim.box();
-  const double d = sim.params().d, r = 0.5 * d;
+  const double d = sim.params().particles.d, r = 0.5 * d;
   const NeighborList& nl = sim.verlet().pairs();
   double worst = -1;
   std::string who;

@@ -165,9 +165,9 @@ int run(const RunOptions& opt) {
 
   H5mdLayout layout;
   layout.n = sim.state().size();
-  layout.lx = p.lx;
-  layout.ly = p.ly;
-  layout.lz = p.L;
+  layout.lx = p.slab.lx;
+  layout.ly = p.slab.ly;
+  layout.lz = p.slab.L;
   layout.velocities = cfg.output.velocities;
   layout.double_precision = cfg.output.double_precision;
   layout.config_toml = config_toml;

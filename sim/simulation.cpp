@@ -66,36 +66,36 @@ MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Pa
           s.dissipated.data(), s.wall_work.data(), f.ax.data(), f.ay.data(), f.az.data(),
           f.sums.data(), f.p_diss.data(), f.p_wall.data(),
           vl.ref_x().data(), vl.ref_y().data(), vl.ref_z().data(),
-          p.dt,        p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
+          p.run.dt,        p.slab.lx,        p.slab.ly,        vl.rebuild_distance2(), 1 / p.particles.m, g};
 }
 
 // The walls stroke within [-A, A] and [L - A, L + A] and act on centres
 // closer than d/2 + near; a margin of 0.01 d covers rounding.
 WallReach wall_reach(const Params& p, const ForceField& ff) {
-  const double reach = std::fabs(p.amplitude) + 0.5 * p.d + ff.near + 0.01 * p.d;
-  return {reach, p.L - reach};
+  const double reach = std::fabs(p.drive.amplitude) + 0.5 * p.particles.d + ff.near + 0.01 * p.particles.d;
+  return {reach, p.slab.L - reach};
 }
 
 }  // namespace
 
 Simulation::Simulation(const Config& config, State initial)
-    : p_(derive(config)), ff_(p_), drive_{p_.amplitude, p_.omega, p_.L}, s_(std::move(initial)),
-      verlet_(ff_.r_cut, config.neighbor.skin * p_.d, ff_.d + ff_.near, wall_reach(p_, ff_)) {
+    : p_(derive(config)), ff_(p_), drive_{p_.drive.amplitude, p_.drive.omega, p_.slab.L}, s_(std::move(initial)),
+      verlet_(ff_.r_cut, config.neighbor.skin * p_.particles.d, ff_.d + ff_.near, wall_reach(p_, ff_)) {
 }
 
 Box Simulation::box() const {
   const double t = time();
-  return Box{p_.lx, p_.ly, drive_.bottom(t), drive_.top(t)};
+  return Box{p_.slab.lx, p_.slab.ly, drive_.bottom(t), drive_.top(t)};
 }
 
 double Simulation::gravity(double t) const {
-  if (p_.g == 0) return 0;
-  return p_.ramp_time > 0 ? p_.g * std::min(1.0, t / p_.ramp_time) : p_.g;
+  if (p_.gravity.g == 0) return 0;
+  return p_.gravity.ramp_time > 0 ? p_.gravity.g * std::min(1.0, t / p_.gravity.ramp_time) : p_.gravity.g;
 }
 
-Walls Simulation::walls_now() const {
+Walls Simulation::walls() const {
   const double t = time();
-  return Walls{drive_.bottom(t), drive_.top(t), drive_.velocity(t), p_.lx, p_.ly};
+  return Walls{drive_.bottom(t), drive_.top(t), drive_.velocity(t), p_.slab.lx, p_.slab.ly};
 }
 
 // Before each build the particles are put in the list's cell order
@@ -103,7 +103,7 @@ Walls Simulation::walls_now() const {
 // pair loop's reads of partners and the gather of reactions stay in cache,
 // and the list is built from runs of consecutive indices.
 void Simulation::update_list(const Walls& w) {
-  const Box b{p_.lx, p_.ly, w.zlo, w.zhi};
+  const Box b{p_.slab.lx, p_.slab.ly, w.zlo, w.zhi};
   const bool rebuild = check_list_ ? verlet_.needs_rebuild(s_, b) : stale_list_;
   check_list_ = stale_list_ = false;
   if (!rebuild) return;
@@ -144,23 +144,23 @@ void Simulation::advance(bool measure) {
     move();
     return;
   }
-  const Walls w = walls_now();
+  const Walls w = walls();
   update_list(w);
-  pair_forces(ff_, s_, verlet_, w, p_.dt, f_);
+  pair_forces(ff_, s_, verlet_, w, p_.run.dt, f_);
   const std::size_t n = s_.size();
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   // Per chunk of particles: their forces, then their move, while the chunk's
   // data is still in cache.
   finish_step(f_.gather_ranges.run(n, [&](std::size_t begin, std::size_t end) {
-    gather_forces(ff_, s_, verlet_, w, p_.dt, begin, end, f_);
+    gather_forces(ff_, s_, verlet_, w, p_.run.dt, begin, end, f_);
     return move_range(mover, begin, end);
   }));
 }
 
 void Simulation::compute(bool measure) {
   const std::size_t n = s_.size();
-  const double t = time(), dt = p_.dt, g = gravity(t);
-  const Walls w = walls_now();
+  const double t = time(), dt = p_.run.dt, g = gravity(t);
+  const Walls w = walls();
   update_list(w);
   compute_accelerations(ff_, s_, verlet_, w, g, dt, f_);
   const auto &ax = f_.ax, &ay = f_.ay, &az = f_.az;
@@ -183,10 +183,10 @@ void Simulation::compute(bool measure) {
     }
     thermo_.step = s_.step;
     thermo_.time = t;
-    thermo_.kinetic = 0.5 * p_.m * ke;
+    thermo_.kinetic = 0.5 * p_.particles.m * ke;
     thermo_.elastic = c.elastic;
     thermo_.vdw = c.vdw;
-    thermo_.gravity = p_.m * g * zsum;
+    thermo_.gravity = p_.particles.m * g * zsum;
     thermo_.total = thermo_.kinetic + c.elastic + c.vdw + thermo_.gravity;
     thermo_.dissipated = diss;
     thermo_.wall_work = work;

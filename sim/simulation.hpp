@@ -46,15 +46,18 @@ class Simulation {
   // Positions r^n and velocities v^n of a measured step, in id order.
   std::array<std::vector<double>, 6> frame_by_id() const;
   std::int64_t step() const { return s_.step; }
-  double time() const { return static_cast<double>(s_.step) * p_.dt; }
+  double time() const { return static_cast<double>(s_.step) * p_.run.dt; }
   Box box() const;  // walls at the current step
+  Walls walls() const;  // walls and their velocity at the current step
+  // The force kernel's outputs of the last compute(): forces on each
+  // particle (ForceBuffers::sums), powers; for checks against a reference.
+  const ForceBuffers& forces() const { return f_; }
   double gravity(double t) const;
   const Thermo& thermo() const { return thermo_; }
   VerletList& verlet() { return verlet_; }
   const VerletList& verlet() const { return verlet_; }
 
  private:
-  Walls walls_now() const;
   void update_list(const Walls& w);
   void finish_step(bool stale);
   Params p_;

@@ -63,7 +63,7 @@ void run_predict(const PredictCommand& o) {
   // T_g grows as A^2, so |ln(T_g/U)| <= 1 spans A_1 e^-1/2 to A_1 e^1/2
   // around the A_1 where T_g = U_vdw.
   std::printf("U_vdw = %.4g J (well depth), eps = %g, L = %g d, f = %g Hz; map written to %s\n", map.well_depth(),
-              p.contact.eps_pair, p.L / p.d, p.omega / (2 * std::numbers::pi), o.output.c_str());
+              p.contact.eps_pair, p.slab.L / p.particles.d, p.drive.omega / (2 * std::numbers::pi), o.output.c_str());
   std::printf("where -1 <= ln(T_g/U_vdw) <= 1 (thesis fig. 3.5):\n");
   for (double f : {phi.front(), 0.5 * (phi.front() + phi.back()), phi.back()}) {
     const double a1 = std::sqrt(map.well_depth() / granular_temperature(p, 1.0, f));

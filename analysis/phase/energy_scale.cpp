@@ -9,9 +9,9 @@ namespace granvdw {
 double granular_temperature(const Params& p, double amplitude_d, double phi) {
   if (!(phi > 0 && phi < 1)) fail("energy scale", "the filling fraction must lie in (0, 1)");
   if (!(amplitude_d > 0)) fail("energy scale", "the drive amplitude must be positive");
-  const double a_omega = amplitude_d * p.d * p.omega;
-  const double e_vib = 0.5 * p.m * a_omega * a_omega;
-  const double knudsen = (0.5 * p.d / (6 * phi)) / p.L;
+  const double a_omega = amplitude_d * p.particles.d * p.drive.omega;
+  const double e_vib = 0.5 * p.particles.m * a_omega * a_omega;
+  const double knudsen = (0.5 * p.particles.d / (6 * phi)) / p.slab.L;
   return 2 * knudsen * e_vib / (1 - p.contact.eps_pair * p.contact.eps_pair);
 }
 

@@ -75,12 +75,12 @@ RunParameters parameters_of(const Config& c) {
   const Params p = derive(c);
   RunParameters r;
   r.amplitude_d = c.drive.amplitude;
-  r.filling_fraction = p.filling_fraction;
+  r.filling_fraction = p.system.filling_fraction;
   r.restitution = c.contact.restitution;
   r.hamaker = c.vdw.model == VdwModel::off ? 0 : c.vdw.hamaker;
   r.gravity = c.gravity.g;
   r.seed = static_cast<std::int64_t>(c.init.seed);
-  r.particles = p.n;
+  r.particles = p.system.n;
   r.init_mode = to_string(c.init.mode);
   r.vdw_model = to_string(c.vdw.model);
   return r;

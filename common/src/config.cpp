@@ -14,6 +14,7 @@
 
 #include "granvdw/error.hpp"
 #include "granvdw/params.hpp"
+#include "granvdw/vdw.hpp"
 
 namespace granvdw {
 namespace {
@@ -353,13 +354,13 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
     if (key == "run.dt")
       std::snprintf(why, sizeof why,
                     "dt = %g s gives only %.1f steps per collision (t_c = %.4g s); at most t_c/10 allowed", c.run.dt,
-                    p.steps_per_collision, p.contact.t_contact);
+                    p.run.steps_per_collision, p.contact.t_contact);
     else
       std::snprintf(why, sizeof why,
                     "gives a collision time t_c = %.4g s, only %.1f steps of run.dt = %g s; at least 10 needed "
                     "(lower run.dt to %.3g s or below)",
-                    p.contact.t_contact, p.steps_per_collision, c.run.dt, p.contact.t_contact / 10);
-    k.need(p.steps_per_collision >= 10, key, why);
+                    p.contact.t_contact, p.run.steps_per_collision, c.run.dt, p.contact.t_contact / 10);
+    k.need(p.run.steps_per_collision >= 10, key, why);
   }
   if (p.vdw.hamaker > 0)
     k.need(std::isfinite(p.vdw.U0) && p.vdw.U0 > 0 && std::isfinite(p.vdw.A_s) && p.vdw.A_s > 0,
@@ -368,17 +369,17 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
                " J m: both must be finite and positive");
   // A speed v compresses a contact by about v sqrt(m/k); beyond d/2 spheres
   // pass through each other and through the walls.
-  const double softness = std::sqrt(p.m / p.contact.k);
+  const double softness = std::sqrt(p.particles.m / p.contact.k);
   const auto body_keys = {"contact.stiffness", "particles.density", "particles.diameter"};
   {
-    const double v = p.amplitude * p.omega;
+    const double v = p.drive.amplitude * p.drive.omega;
     const std::string key = k.culprit(k.culprit("drive.amplitude", {"drive.frequency"}), body_keys);
     char why[240];
     std::snprintf(why, sizeof why,
                   "the wall speed A 2 pi f = %g m/s would compress a contact by %.3g d (v sqrt(m/k)); at most 0.5 d "
                   "before spheres pass through each other",
-                  v, v * softness / p.d);
-    k.need(v * softness <= 0.5 * p.d, key, why);
+                  v, v * softness / p.particles.d);
+    k.need(v * softness <= 0.5 * p.particles.d, key, why);
   }
   if (c.init.speed) {
     const double v = *c.init.speed;
@@ -386,8 +387,8 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
     std::snprintf(why, sizeof why,
                   "%g m/s would compress a contact by %.3g d (v sqrt(m/k)); at most 0.5 d before spheres pass "
                   "through each other",
-                  v, v * softness / p.d);
-    k.need(v * softness <= 0.5 * p.d, k.culprit("init.speed", body_keys), why);
+                  v, v * softness / p.particles.d);
+    k.need(v * softness <= 0.5 * p.particles.d, k.culprit("init.speed", body_keys), why);
   }
   if (c.drive.frequency > 0) {
     const double steps = 1 / (c.drive.frequency * c.run.dt);
@@ -397,24 +398,23 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
     k.need(steps >= 100, k.culprit("drive.frequency", {"run.dt"}), why);
   }
   {  // a sphere falling across the gap
-    const double v = std::sqrt(2 * std::fabs(p.g) * p.L);
+    const double v = std::sqrt(2 * std::fabs(p.gravity.g) * p.slab.L);
     char why[240];
     std::snprintf(why, sizeof why,
                   "g = %g m/s^2 gives a sphere falling across the wall gap %g m/s, which would compress the wall "
                   "contact by %.3g d (v sqrt(m/k)); at most 0.5 d",
-                  p.g, v, v * softness / p.d);
-    k.need(v * softness <= 0.5 * p.d, k.culprit(k.culprit("gravity.g", {"box.lz"}), body_keys), why);
+                  p.gravity.g, v, v * softness / p.particles.d);
+    k.need(v * softness <= 0.5 * p.particles.d, k.culprit(k.culprit("gravity.g", {"box.lz"}), body_keys), why);
   }
   if (p.vdw.hamaker > 0) {  // the attraction at contact against the spring
-    const double f = p.vdw.model == VdwModel::original ? p.vdw.hamaker * p.d / (24 * p.vdw.h0 * p.vdw.h0)
-                                                 : p.vdw.A_s * p.vdw.shift_c * p.vdw.shift_c / (p.d * p.d);
+    const double d = p.particles.d, f = Vdw(p.vdw, d).force(0);
     char why[240];
     std::snprintf(why, sizeof why,
                   "gives a vdW force at contact of %g N, which the contact spring balances only at an overlap of "
                   "%.3g d (F/k); at most 1 d before centres cross",
-                  f, f / p.contact.k / p.d);
-    k.need(f / p.contact.k <= p.d, k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}),
-           why);
+                  f, f / p.contact.k / d);
+    k.need(f / p.contact.k <= d,
+           k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}), why);
   }
 }
 

@@ -22,8 +22,8 @@ std::string error_of(const std::string& text, const std::vector<std::string>& ov
 TEST(Config, ThesisFileGivesThesisSystem) {
   const Config c = load_config(GRANVDW_SOURCE_DIR "/data/thesis.toml");
   const Params p = derive(c);
-  EXPECT_EQ(p.n, 18090);
-  EXPECT_NEAR(p.m, 1.598e-9, 0.001e-9);
+  EXPECT_EQ(p.system.n, 18090);
+  EXPECT_NEAR(p.particles.m, 1.598e-9, 0.001e-9);
   EXPECT_NEAR(p.contact.mu_pair, 1.340e-6, 0.001e-6);
   EXPECT_NEAR(p.contact.t_contact, 1.257e-4, 0.001e-4);
   EXPECT_NEAR(p.contact.eps_wall, 0.928, 0.0005);
@@ -42,7 +42,7 @@ TEST(Config, OverridesApplyAfterTheFileAndAcceptBareWords) {
                                 {"drive.amplitude=0.5", "vdw.model=off", "system.n_particles=100"});
   EXPECT_EQ(c.drive.amplitude, 0.5);
   EXPECT_EQ(c.vdw.model, VdwModel::off);
-  EXPECT_EQ(derive(c).n, 100);
+  EXPECT_EQ(derive(c).system.n, 100);
   EXPECT_FALSE(c.system.filling_fraction.has_value());
 }
 

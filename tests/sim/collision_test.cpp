@@ -14,13 +14,13 @@ double pair_restitution(double eps, double dt, double phase = 0) {
   c.run.dt = dt;
   const Params p = derive(c);
   const double v = 0.05;  // m/s, a brisk gas collision
-  Simulation sim(c, test::head_on_pair(p, 0.01 * p.d + phase * v * dt, v));
+  Simulation sim(c, test::head_on_pair(p, 0.01 * p.particles.d + phase * v * dt, v));
   bool touched = false;
   for (int n = 0; n < 2000000; ++n) {
     sim.advance();
     const double r = test::separation(sim.state(), p);
-    if (r < p.d) touched = true;
-    if (touched && r > 1.02 * p.d) break;
+    if (r < p.particles.d) touched = true;
+    if (touched && r > 1.02 * p.particles.d) break;
   }
   EXPECT_TRUE(touched);
   const State s = sim.state_by_id();
@@ -71,12 +71,12 @@ double wall_restitution(double eps, double amplitude_d) {
   c.system.n_particles = 1;
   const Params p = derive(c);
   State s = test::particles(1);
-  s.x = {0.5 * p.lx};
-  s.y = {0.5 * p.ly};
-  s.z = {0.5 * p.d + 1e-9};  // contact starts at t = 0, where the wall is fastest
+  s.x = {0.5 * p.slab.lx};
+  s.y = {0.5 * p.slab.ly};
+  s.z = {0.5 * p.particles.d + 1e-9};  // contact starts at t = 0, where the wall is fastest
   s.vz = {-0.02};
   Simulation sim(c, s);
-  const Drive drive{p.amplitude, p.omega, p.L};
+  const Drive drive{p.drive.amplitude, p.drive.omega, p.slab.L};
   // Velocities are read in free flight, before the dashpot starts to act and
   // once the gap exceeds 0.02 d; the wall's at entry and exit.
   const double v_in = s.vz[0];
@@ -84,7 +84,7 @@ double wall_restitution(double eps, double amplitude_d) {
   bool touched = false, left = false;
   for (int n = 0; n < 100000; ++n) {
     const double t = sim.time();
-    const double gap = sim.state().z[0] - drive.bottom(t) - 0.5 * p.d;
+    const double gap = sim.state().z[0] - drive.bottom(t) - 0.5 * p.particles.d;
     if (!touched && gap < 0) {
       touched = true;
       w_in = drive.velocity(t);
@@ -93,7 +93,7 @@ double wall_restitution(double eps, double amplitude_d) {
       left = true;
       w_out = drive.velocity(t);
     }
-    if (left && gap > 0.02 * p.d) return -(sim.state().vz[0] - w_out) / (v_in - w_in);
+    if (left && gap > 0.02 * p.particles.d) return -(sim.state().vz[0] - w_out) / (v_in - w_in);
     sim.advance();
   }
   ADD_FAILURE() << "particle never left the wall";

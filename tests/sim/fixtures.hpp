@@ -31,9 +31,9 @@ inline State particles(std::size_t n) {
 // relative speed v.
 inline State head_on_pair(const Params& p, double gap, double v) {
   State s = particles(2);
-  const double xc = 0.5 * p.lx, zc = 0.5 * p.L;
-  s.x = {xc - 0.5 * (p.d + gap), xc + 0.5 * (p.d + gap)};
-  s.y = {0.5 * p.ly, 0.5 * p.ly};
+  const double xc = 0.5 * p.slab.lx, zc = 0.5 * p.slab.L;
+  s.x = {xc - 0.5 * (p.particles.d + gap), xc + 0.5 * (p.particles.d + gap)};
+  s.y = {0.5 * p.slab.ly, 0.5 * p.slab.ly};
   s.z = {zc, zc};
   s.vx = {0.5 * v, -0.5 * v};
   return s;
@@ -41,7 +41,7 @@ inline State head_on_pair(const Params& p, double gap, double v) {
 
 inline double separation(const State& s, const Params& p) {
   double dx = s.x[1] - s.x[0], dy = s.y[1] - s.y[0];
-  Box{p.lx, p.ly, 0, 0}.minimum_image(dx, dy);
+  Box{p.slab.lx, p.slab.ly, 0, 0}.minimum_image(dx, dy);
   const double dz = s.z[1] - s.z[0];
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }

@@ -26,7 +26,7 @@ TEST(Guard, NamesTheNonFiniteParticleByItsId) {
 std::optional<std::string> fault_at_overlap(double overlap_d) {
   const Config c = test::isolated();
   const Params p = derive(c);
-  Simulation sim(c, test::head_on_pair(p, -overlap_d * p.d, 0.0));
+  Simulation sim(c, test::head_on_pair(p, -overlap_d * p.particles.d, 0.0));
   sim.compute(true);
   return find_fault(sim);
 }
@@ -42,9 +42,9 @@ Checkpoint at_rest(const Params& p, std::size_t n) {
   Checkpoint c;
   c.state = test::particles(n);
   for (std::size_t i = 0; i < n; ++i) {
-    c.state.x[i] = (static_cast<double>(i) + 0.5) * p.lx / static_cast<double>(n);
-    c.state.y[i] = 0.5 * p.ly;
-    c.state.z[i] = 0.5 * p.L;
+    c.state.x[i] = (static_cast<double>(i) + 0.5) * p.slab.lx / static_cast<double>(n);
+    c.state.y[i] = 0.5 * p.slab.ly;
+    c.state.z[i] = 0.5 * p.slab.L;
   }
   c.ref_x = c.state.x;
   c.ref_y = c.state.y;
@@ -56,9 +56,9 @@ TEST(CheckpointCheck, WallToleranceIsTheOverlapBound) {
   const Params p = derive(test::isolated());
   Checkpoint c = at_rest(p, 3);
   EXPECT_NO_THROW(validate_checkpoint("c", c, p, 10));
-  c.state.z[1] = (0.5 - 0.24) * p.d;  // 0.24 d into the bottom wall
+  c.state.z[1] = (0.5 - 0.24) * p.particles.d;  // 0.24 d into the bottom wall
   EXPECT_NO_THROW(validate_checkpoint("c", c, p, 10));
-  c.state.z[1] = (0.5 - 0.26) * p.d;
+  c.state.z[1] = (0.5 - 0.26) * p.particles.d;
   EXPECT_THROW(validate_checkpoint("c", c, p, 10), Error);
 }
 

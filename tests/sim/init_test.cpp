@@ -17,8 +17,8 @@ struct Geometry {
 };
 Geometry geometry(const State& s, const Params& p) {
   NeighborList nl;
-  const Box box{p.lx, p.ly, 0, p.L};
-  build_neighbor_list(s.x, s.y, s.z, box, 1.02 * p.d, nl);
+  const Box box{p.slab.lx, p.slab.ly, 0, p.slab.L};
+  build_neighbor_list(s.x, s.y, s.z, box, 1.02 * p.particles.d, nl);
   Geometry g{1e9, {}};
   for (std::size_t i = 0; i < s.size(); ++i) {
     g.touching.push_back(nl.count(i));
@@ -39,11 +39,11 @@ TEST(Init, RandomGasHasNoOverlapsAndStaysBetweenTheWalls) {
   c.system.filling_fraction = 0.30;
   const Params p = derive(c);
   const State s = make_initial_state(c, p).state;
-  ASSERT_EQ(static_cast<std::int64_t>(s.size()), p.n);
-  EXPECT_GE(geometry(s, p).min_distance, p.d);
+  ASSERT_EQ(static_cast<std::int64_t>(s.size()), p.system.n);
+  EXPECT_GE(geometry(s, p).min_distance, p.particles.d);
   for (double z : s.z) {
-    EXPECT_GE(z, 0.5 * p.d);
-    EXPECT_LE(z, p.L - 0.5 * p.d);
+    EXPECT_GE(z, 0.5 * p.particles.d);
+    EXPECT_LE(z, p.slab.L - 0.5 * p.particles.d);
   }
   // Same seed, same state; another seed, another.
   EXPECT_EQ(make_initial_state(c, p).state.x, s.x);
@@ -64,9 +64,9 @@ TEST_P(CrystalInit, ClosePackedWithoutOverlaps) {
   const Params p = derive(c);
   const State s = make_initial_state(c, p).state;
   const Geometry g = geometry(s, p);
-  EXPECT_GE(g.min_distance / p.d, 1 - 1e-9) << g.min_distance / p.d - 1;
+  EXPECT_GE(g.min_distance / p.particles.d, 1 - 1e-9) << g.min_distance / p.particles.d - 1;
   // Inside the crystal every particle has 12 touching neighbours.
-  const std::size_t crystal = static_cast<std::size_t>(std::llround(0.6 * p.n));
+  const std::size_t crystal = static_cast<std::size_t>(std::llround(0.6 * p.system.n));
   const std::size_t twelve = std::count(g.touching.begin(), g.touching.begin() + crystal, 12u);
   EXPECT_GT(twelve, crystal / 3) << "too few bulk particles with 12 neighbours";
   EXPECT_EQ(*std::max_element(g.touching.begin(), g.touching.end()), 12u);

@@ -12,7 +12,7 @@ namespace {
 TEST(Vdw, WellDepthAndShiftedConstantMatchPhysicsMd) {
   const Params p = derive(test::isolated(0.9, VdwModel::shifted));
   EXPECT_NEAR(p.vdw.U0, 4.67e-15, 0.01e-15);
-  const Vdw v(p.vdw, p.d);
+  const Vdw v(p.vdw, p.particles.d);
   // The shifted force integrates to U0 over [0, d/4] and stays constant in
   // overlap; the potential is continuous at contact and zero at the cut-off.
   double integral = 0;
@@ -33,11 +33,12 @@ TEST(Vdw, OriginalForceIntegratesToTheSameWell) {
   Config c = test::isolated(0.9, VdwModel::original);
   c.vdw.h0 = 1e-9;
   const Params p = derive(c);
-  const Vdw v(p.vdw, p.d);
-  EXPECT_NEAR(v.energy(0) / p.vdw.U0, -1.0, 1e-12);
-  EXPECT_NEAR(v.force(0), p.vdw.hamaker * p.d / (24 * p.vdw.h0 * p.vdw.h0), 1e-20);
-  EXPECT_NEAR(v.energy(2 * p.vdw.h0) - v.energy(p.vdw.h0), p.vdw.hamaker * p.d / 24 * (1 / p.vdw.h0 - 1 / (2 * p.vdw.h0)),
-              1e-9 * p.vdw.U0);
+  const VdwParams& w = p.vdw;
+  const Vdw v(w, p.particles.d);
+  const double Hd = w.hamaker * p.particles.d;
+  EXPECT_NEAR(v.energy(0) / w.U0, -1.0, 1e-12);
+  EXPECT_NEAR(v.force(0), Hd / (24 * w.h0 * w.h0), 1e-20);
+  EXPECT_NEAR(v.energy(2 * w.h0) - v.energy(w.h0), Hd / 24 * (1 / w.h0 - 1 / (2 * w.h0)), 1e-9 * w.U0);
 }
 
 // Two measures of the well depth a simulated approach from h = d/4 to contact
@@ -57,14 +58,14 @@ Captured captured_fraction(VdwModel model, double dt, double h0) {
   c.vdw.h0 = h0;
   c.run.dt = dt;
   const Params p = derive(c);
-  const Vdw v(p.vdw, p.d);
+  const Vdw v(p.vdw, p.particles.d);
   const double v0 = 0.01;  // m/s closing speed, the drive velocity A omega at A = 0.46 d
   Simulation sim(c, test::head_on_pair(p, p.vdw.h_cut * (1 - 1e-12), v0));
-  double h_prev = test::separation(sim.state(), p) - p.d, work = 0, sampled = 0;
+  double h_prev = test::separation(sim.state(), p) - p.particles.d, work = 0, sampled = 0;
   double h = h_prev;
   for (long n = 0; n < 100000000L; ++n) {
     sim.advance();
-    const double h_next = test::separation(sim.state(), p) - p.d;
+    const double h_next = test::separation(sim.state(), p) - p.particles.d;
     const double hi = std::min(0.5 * (h_prev + h), p.vdw.h_cut), lo = std::max(0.5 * (h + h_next), 0.0);
     if (hi > lo) work += v.force(h) * (hi - lo);
     if (h_next > 0) sampled += 0.5 * (v.force(h) + v.force(h_next)) * (h - h_next);
@@ -107,11 +108,11 @@ struct Outcome {
 Outcome collide(double ke0_over_U0) {
   Config c = test::isolated(0.9, VdwModel::shifted);
   const Params p = derive(c);
-  const double mu_red = 0.5 * p.m, v0 = std::sqrt(2 * ke0_over_U0 * p.vdw.U0 / mu_red);
+  const double mu_red = 0.5 * p.particles.m, v0 = std::sqrt(2 * ke0_over_U0 * p.vdw.U0 / mu_red);
   Simulation sim(c, test::head_on_pair(p, 0.5 * p.vdw.h_cut, v0));
   for (int n = 0; n < 200000; ++n) sim.advance();
   const State& s = sim.state();
-  const double gap = test::separation(s, p) - p.d;
+  const double gap = test::separation(s, p) - p.particles.d;
   return {gap < p.vdw.h_cut, gap, std::fabs(s.vx[1] - s.vx[0])};
 }
 
@@ -121,7 +122,7 @@ TEST(Vdw, SlowPairIsCapturedAndComesToRestInContact) {
   EXPECT_TRUE(o.bound);
   EXPECT_LT(o.final_gap, 0.0) << "bound pair should end in (slight) overlap";
   const double v0 = std::sqrt(2 * 0.1 * derive(test::isolated(0.9, VdwModel::shifted)).vdw.U0 /
-                              (0.5 * derive(test::isolated()).m));
+                              (0.5 * derive(test::isolated()).particles.m));
   EXPECT_LT(o.final_speed, 1e-3 * v0);
 }
 
@@ -132,7 +133,7 @@ TEST(Vdw, FastPairEscapes) {
   // eps^2 (KE0 + U0) - U0 = 0.62 U0 (the constant overlap force of the
   // shifted well lowers the effective restitution slightly).
   const Params p = derive(test::isolated(0.9, VdwModel::shifted));
-  const double ke_out = 0.5 * (0.5 * p.m) * o.final_speed * o.final_speed;
+  const double ke_out = 0.5 * (0.5 * p.particles.m) * o.final_speed * o.final_speed;
   std::printf("escape: KE_out / U0 = %.4f (eps^2 (KE0 + U0) - U0 = 0.62)\n", ke_out / p.vdw.U0);
   EXPECT_GT(ke_out, 0.3 * p.vdw.U0);
   EXPECT_LT(ke_out, 0.62 * p.vdw.U0);

@@ -11,18 +11,41 @@
 
 namespace granvdw {
 
+// The parameters in parts, one per model, so that a new model (friction,
+// polydispersity) adds a part and the kernels that need it, instead of
+// fields every kernel copies. The contact and vdW parts are derived beside
+// their formulas (contact_law.hpp, vdw.hpp).
+struct ParticleParams {  // monodisperse spheres
+  double d = 0, m = 0;   // m, kg
+};
+struct SlabParams {  // periodic in x and y, walls a gap L apart along z (m)
+  double lx = 0, ly = 0, L = 0;
+};
+struct DriveParams {  // walls at z_b = A sin(omega t), z_t = z_b + L (drive.hpp)
+  double amplitude = 0, omega = 0;  // m, rad/s
+};
+struct GravityParams {  // -g z, ramped linearly from 0 over ramp_time
+  double g = 0, ramp_time = 0;  // m/s^2, s
+};
+struct IntegrationParams {
+  double dt = 0;                   // s
+  double steps_per_collision = 0;  // t_c / dt
+};
+struct SystemParams {
+  std::int64_t n = 0;
+  double filling_fraction = 0;  // N pi d^3 / (6 lx ly L)
+};
+
 struct Params {
-  double d, m;
+  ParticleParams particles;
   ContactParams contact;
-  double steps_per_collision;
   VdwParams vdw;
-  double r_cut;                 // interaction range centre to centre
-  double lx, ly, L;             // m
-  double amplitude, omega;      // m, rad/s
-  double g, ramp_time;
-  double dt;
-  std::int64_t n;
-  double filling_fraction;
+  double r_cut = 0;  // range of the pair force, centre to centre
+  SlabParams slab;
+  DriveParams drive;
+  GravityParams gravity;
+  IntegrationParams run;
+  SystemParams system;
 };
 
 Params derive(const Config& c);

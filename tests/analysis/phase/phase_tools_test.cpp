@@ -85,13 +85,14 @@ TEST(EnergyScale, MatchesThesisEquation36) {
   // H/6, a relative 3e-6).
   const Config c;
   const Params p = derive(c);
-  const double rho = c.particles.density, R = p.d / 2, eps = p.contact.eps_pair;
-  const double c0 = 4e-10 * std::numbers::pi * rho * p.omega * p.omega / (3 * p.L * (1 - eps * eps) * c.vdw.hamaker);
+  const double rho = c.particles.density, R = p.particles.d / 2, eps = p.contact.eps_pair;
+  const double w = p.drive.omega;
+  const double c0 = 4e-10 * std::numbers::pi * rho * w * w / (3 * p.slab.L * (1 - eps * eps) * c.vdw.hamaker);
   EnergyScaleMap map;
   map.compute(p, {0.1, 0.46, 0.8}, {0.02, 0.16, 0.3});
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) {
-      const double a = map.amplitudes()[i] * p.d, phi = map.fillings()[j];
+      const double a = map.amplitudes()[i] * p.particles.d, phi = map.fillings()[j];
       EXPECT_NEAR(map.ln_ratio(i, j), std::log(c0 * a * a * R * R * R / phi), 1e-5);
     }
   // The thesis point of fig. 4.2 (A = 0.46 d, phi = 0.16 for the PC-G
