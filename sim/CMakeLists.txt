@@ -7,6 +7,7 @@ add_library(granvdw_sim STATIC
   init.cpp
   output_lock.cpp
   progress.cpp
+  reference_forces.cpp
   run.cpp
   signals.cpp
   simulation.cpp

@@ -11,8 +11,18 @@ namespace {
 
 // Clones for AVX-512 and AVX2 machines, picked at load time, and the portable
 // baseline: without FMA contraction every clone rounds alike, so the choice
-// does not change results.
+// does not change results. A test build may compile this file with one of
+// them only (GRANVDW_CLONE_AVX512F, _AVX2, _BASELINE; tests/sim) to check
+// each against the reference kernel, as the load-time choice cannot be forced.
+#if defined(GRANVDW_CLONE_AVX512F)
+#define GRANVDW_CLONES __attribute__((target("avx512f")))
+#elif defined(GRANVDW_CLONE_AVX2)
+#define GRANVDW_CLONES __attribute__((target("avx2")))
+#elif defined(GRANVDW_CLONE_BASELINE)
+#define GRANVDW_CLONES
+#else
 #define GRANVDW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 
 // What the vdW pass over slots reads, copied into locals in the kernel so
 // that its stores through action cannot be taken to change them.

@@ -44,6 +44,25 @@ class RunControl(TempDirTest):
         sim(["-o", split, "--resume"], FULL)
         self.assert_same_run(whole, split)
 
+    def test_output_cadence_does_not_change_the_trajectory(self):
+        # Measured steps take another path through the kernels than the fused
+        # force-and-move step: the final state must not see which steps were.
+        runs = {"often": ["output.thermo_every=7", "output.snapshot_every=3"],
+                "rare": ["output.thermo_every=1000", "output.snapshot_every=0"],
+                "default": []}
+        for name, cadence in runs.items():
+            sim(["-o", self.path(name + ".h5")], ["drive.amplitude=0.6"] + cadence)
+        states = {}
+        for name in runs:
+            with h5py.File(self.path(name + ".h5.ckpt"), "r") as c:
+                states[name] = {k: c[k][()] for k in c if c[k].dtype.kind in "fiu"}
+        self.assertIn("dissipated", states["default"])
+        for name in ("often", "rare"):
+            self.assertEqual(states[name].keys(), states["default"].keys())
+            for k, v in states["default"].items():
+                np.testing.assert_array_equal(states[name][k], v, err_msg=f"{name}: {k}")
+        self.assertGreater(np.sum(states["default"]["dissipated"]), 0)
+
     def test_resume_refuses_changed_physics(self):
         out = self.path("run.h5")
         sim(["-o", out], ["run.steps=100"])
