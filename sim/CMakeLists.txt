@@ -12,6 +12,7 @@ add_library(granvdw_sim STATIC
   signals.cpp
   simulation.cpp
   state.cpp
+  thermo.cpp
   verlet_list.cpp
 )
 target_include_directories(granvdw_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

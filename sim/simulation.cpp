@@ -130,7 +130,7 @@ State Simulation::state_by_id() const {
 std::array<std::vector<double>, 6> Simulation::frame_by_id() const {
   const std::size_t n = s_.size();
   std::array<std::vector<double>, 6> out;
-  const std::array<const std::vector<double>*, 6> src{&s_.x, &s_.y, &s_.z, &ux_, &uy_, &uz_};
+  const std::array<const std::vector<double>*, 6> src{&s_.x, &s_.y, &s_.z, &u_[0], &u_[1], &u_[2]};
   for (std::size_t f = 0; f < 6; ++f) {
     out[f].resize(n);
     for (std::size_t k = 0; k < n; ++k) out[f][s_.id[k]] = (*src[f])[k];
@@ -158,45 +158,13 @@ void Simulation::advance(bool measure) {
 }
 
 void Simulation::compute(bool measure) {
-  const std::size_t n = s_.size();
   const double t = time(), dt = p_.run.dt, g = gravity(t);
   const Walls w = walls();
   update_list(w);
   compute_accelerations(ff_, s_, verlet_, w, g, dt, f_);
-  const auto &ax = f_.ax, &ay = f_.ay, &az = f_.az;
-
-  if (measure) {
-    const Contacts c = measure_contacts(ff_, s_, verlet_, w);
-    ux_.resize(n);
-    uy_.resize(n);
-    uz_.resize(n);
-    double ke = 0, diss = 0, work = 0, zsum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      ux_[i] = s_.vx[i] + 0.5 * dt * ax[i];
-      uy_[i] = s_.vy[i] + 0.5 * dt * ay[i];
-      uz_[i] = s_.vz[i] + 0.5 * dt * az[i];
-      ke += ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i];
-      // Step n's power acts over [t^{n-1/2}, t^{n+1/2}]: half of it is in E^n.
-      diss += s_.dissipated[i] + 0.5 * dt * f_.p_diss[i];
-      work += s_.wall_work[i] + 0.5 * dt * f_.p_wall[i];
-      zsum += s_.z[i];
-    }
-    thermo_.step = s_.step;
-    thermo_.time = t;
-    thermo_.kinetic = 0.5 * p_.particles.m * ke;
-    thermo_.elastic = c.elastic;
-    thermo_.vdw = c.vdw;
-    thermo_.gravity = p_.particles.m * g * zsum;
-    thermo_.total = thermo_.kinetic + c.elastic + c.vdw + thermo_.gravity;
-    thermo_.dissipated = diss;
-    thermo_.wall_work = work;
-    thermo_.pair_contacts = c.pair_contacts;
-    thermo_.wall_contacts = c.wall_contacts;
-    thermo_.bonds = c.bonds;
-    thermo_.max_overlap = c.max_overlap;
-    thermo_.zlo = w.zlo;
-    thermo_.zhi = w.zhi;
-  }
+  if (measure)
+    thermo_ = assemble_thermo(s_, f_, measure_contacts(ff_, s_, verlet_, w), {s_.step, t, dt, p_.particles.m, g, w},
+                              u_);
 }
 
 void Simulation::move() {

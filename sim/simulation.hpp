@@ -11,20 +11,10 @@
 #include "granvdw/config.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
+#include "thermo.hpp"
 #include "verlet_list.hpp"
 
 namespace granvdw {
-
-// Observables of step n (energies with v^n = (v^{n-1/2} + v^{n+1/2})/2).
-struct Thermo {
-  std::int64_t step = 0;
-  double time = 0;
-  double kinetic = 0, elastic = 0, vdw = 0, gravity = 0, total = 0;
-  double wall_work = 0, dissipated = 0;  // cumulative since step 0
-  std::int64_t pair_contacts = 0, wall_contacts = 0, bonds = 0;
-  double max_overlap = 0;  // d
-  double zlo = 0, zhi = 0;
-};
 
 class Simulation {
  public:
@@ -68,7 +58,7 @@ class Simulation {
   ForceBuffers f_;
   bool check_list_ = true;  // full displacement check before the next step
   bool stale_list_ = false;  // move() saw a particle go beyond skin/2
-  std::vector<double> ux_, uy_, uz_;  // v^n of a measured step
+  std::array<std::vector<double>, 3> u_;  // v^n of a measured step
   Thermo thermo_;
 };
 
