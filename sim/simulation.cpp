@@ -66,36 +66,36 @@ MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Pa
           s.dissipated.data(), s.wall_work.data(), f.ax.data(), f.ay.data(), f.az.data(),
           f.sums.data(), f.p_diss.data(), f.p_wall.data(),
           vl.ref_x().data(), vl.ref_y().data(), vl.ref_z().data(),
-          p.dt,        p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
+          p.run.dt,        p.slab.lx,        p.slab.ly,        vl.rebuild_distance2(), 1 / p.particles.m, g};
 }
 
 // The walls stroke within [-A, A] and [L - A, L + A] and act on centres
 // closer than d/2 + near; a margin of 0.01 d covers rounding.
 WallReach wall_reach(const Params& p, const ForceField& ff) {
-  const double reach = std::fabs(p.amplitude) + 0.5 * p.d + ff.near + 0.01 * p.d;
-  return {reach, p.L - reach};
+  const double reach = std::fabs(p.drive.amplitude) + 0.5 * p.particles.d + ff.near + 0.01 * p.particles.d;
+  return {reach, p.slab.L - reach};
 }
 
 }  // namespace
 
 Simulation::Simulation(const Config& config, State initial)
-    : p_(derive(config)), ff_(p_), drive_{p_.amplitude, p_.omega, p_.L}, s_(std::move(initial)),
-      verlet_(ff_.r_cut, config.neighbor.skin * p_.d, ff_.d + ff_.near, wall_reach(p_, ff_)) {
+    : p_(derive(config)), ff_(p_), drive_{p_.drive.amplitude, p_.drive.omega, p_.slab.L}, s_(std::move(initial)),
+      verlet_(ff_.r_cut, config.neighbor.skin * p_.particles.d, ff_.d + ff_.near, wall_reach(p_, ff_)) {
 }
 
 Box Simulation::box() const {
   const double t = time();
-  return Box{p_.lx, p_.ly, drive_.bottom(t), drive_.top(t)};
+  return Box{p_.slab.lx, p_.slab.ly, drive_.bottom(t), drive_.top(t)};
 }
 
 double Simulation::gravity(double t) const {
-  if (p_.g == 0) return 0;
-  return p_.ramp_time > 0 ? p_.g * std::min(1.0, t / p_.ramp_time) : p_.g;
+  if (p_.gravity.g == 0) return 0;
+  return p_.gravity.ramp_time > 0 ? p_.gravity.g * std::min(1.0, t / p_.gravity.ramp_time) : p_.gravity.g;
 }
 
-Walls Simulation::walls_now() const {
+Walls Simulation::walls() const {
   const double t = time();
-  return Walls{drive_.bottom(t), drive_.top(t), drive_.velocity(t), p_.lx, p_.ly};
+  return Walls{drive_.bottom(t), drive_.top(t), drive_.velocity(t), p_.slab.lx, p_.slab.ly};
 }
 
 // Before each build the particles are put in the list's cell order
@@ -103,7 +103,7 @@ Walls Simulation::walls_now() const {
 // pair loop's reads of partners and the gather of reactions stay in cache,
 // and the list is built from runs of consecutive indices.
 void Simulation::update_list(const Walls& w) {
-  const Box b{p_.lx, p_.ly, w.zlo, w.zhi};
+  const Box b{p_.slab.lx, p_.slab.ly, w.zlo, w.zhi};
   const bool rebuild = check_list_ ? verlet_.needs_rebuild(s_, b) : stale_list_;
   check_list_ = stale_list_ = false;
   if (!rebuild) return;
@@ -130,7 +130,7 @@ State Simulation::state_by_id() const {
 std::array<std::vector<double>, 6> Simulation::frame_by_id() const {
   const std::size_t n = s_.size();
   std::array<std::vector<double>, 6> out;
-  const std::array<const std::vector<double>*, 6> src{&s_.x, &s_.y, &s_.z, &ux_, &uy_, &uz_};
+  const std::array<const std::vector<double>*, 6> src{&s_.x, &s_.y, &s_.z, &u_[0], &u_[1], &u_[2]};
   for (std::size_t f = 0; f < 6; ++f) {
     out[f].resize(n);
     for (std::size_t k = 0; k < n; ++k) out[f][s_.id[k]] = (*src[f])[k];
@@ -144,59 +144,27 @@ void Simulation::advance(bool measure) {
     move();
     return;
   }
-  const Walls w = walls_now();
+  const Walls w = walls();
   update_list(w);
-  pair_forces(ff_, s_, verlet_, w, p_.dt, f_);
+  pair_forces(ff_, s_, verlet_, w, p_.run.dt, f_);
   const std::size_t n = s_.size();
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   // Per chunk of particles: their forces, then their move, while the chunk's
   // data is still in cache.
   finish_step(f_.gather_ranges.run(n, [&](std::size_t begin, std::size_t end) {
-    gather_forces(ff_, s_, verlet_, w, p_.dt, begin, end, f_);
+    gather_forces(ff_, s_, verlet_, w, p_.run.dt, begin, end, f_);
     return move_range(mover, begin, end);
   }));
 }
 
 void Simulation::compute(bool measure) {
-  const std::size_t n = s_.size();
-  const double t = time(), dt = p_.dt, g = gravity(t);
-  const Walls w = walls_now();
+  const double t = time(), dt = p_.run.dt, g = gravity(t);
+  const Walls w = walls();
   update_list(w);
   compute_accelerations(ff_, s_, verlet_, w, g, dt, f_);
-  const auto &ax = f_.ax, &ay = f_.ay, &az = f_.az;
-
-  if (measure) {
-    const Contacts c = measure_contacts(ff_, s_, verlet_, w);
-    ux_.resize(n);
-    uy_.resize(n);
-    uz_.resize(n);
-    double ke = 0, diss = 0, work = 0, zsum = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      ux_[i] = s_.vx[i] + 0.5 * dt * ax[i];
-      uy_[i] = s_.vy[i] + 0.5 * dt * ay[i];
-      uz_[i] = s_.vz[i] + 0.5 * dt * az[i];
-      ke += ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i];
-      // Step n's power acts over [t^{n-1/2}, t^{n+1/2}]: half of it is in E^n.
-      diss += s_.dissipated[i] + 0.5 * dt * f_.p_diss[i];
-      work += s_.wall_work[i] + 0.5 * dt * f_.p_wall[i];
-      zsum += s_.z[i];
-    }
-    thermo_.step = s_.step;
-    thermo_.time = t;
-    thermo_.kinetic = 0.5 * p_.m * ke;
-    thermo_.elastic = c.elastic;
-    thermo_.vdw = c.vdw;
-    thermo_.gravity = p_.m * g * zsum;
-    thermo_.total = thermo_.kinetic + c.elastic + c.vdw + thermo_.gravity;
-    thermo_.dissipated = diss;
-    thermo_.wall_work = work;
-    thermo_.pair_contacts = c.pair_contacts;
-    thermo_.wall_contacts = c.wall_contacts;
-    thermo_.bonds = c.bonds;
-    thermo_.max_overlap = c.max_overlap;
-    thermo_.zlo = w.zlo;
-    thermo_.zhi = w.zhi;
-  }
+  if (measure)
+    thermo_ = assemble_thermo(s_, f_, measure_contacts(ff_, s_, verlet_, w), {s_.step, t, dt, p_.particles.m, g, w},
+                              u_);
 }
 
 void Simulation::move() {
