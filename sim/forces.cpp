@@ -94,8 +94,8 @@ std::size_t near_slots(const double* __restrict action, const std::uint32_t* __r
 
 // What contact_slots reads.
 struct ContactKernel {
-  const double *x, *y, *z, *vx, *vy, *vz, *px, *py, *pz;  // p: a^{n-1}
-  double lx, ly, d, k, mu, hdt, dt;
+  const double *x, *y, *z, *ux, *uy, *uz;  // u: u^n, the dashpots' velocity
+  double lx, ly, d, k, mu, dt;
   Vdw::Uniform vdw;
 };
 
@@ -107,11 +107,10 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
                                   double* const* out) {
   const std::uint32_t *__restrict first = list.first, *__restrict second = list.second;
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
-  const double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
-  const double *__restrict px = k.px, *__restrict py = k.py, *__restrict pz = k.pz;
+  const double *__restrict ux = k.ux, *__restrict uy = k.uy, *__restrict uz = k.uz;
   double *__restrict fx = out[0], *__restrict fy = out[1], *__restrict fz = out[2], *__restrict power = out[3];
   const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, d = k.d, stiff = k.k, mu = k.mu;
-  const double hdt = k.hdt, dt = k.dt;
+  const double dt = k.dt;
   const Vdw::Uniform vdw = k.vdw;
 #pragma omp simd
   for (std::size_t e = 0; e < m; ++e) {
@@ -122,9 +121,7 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
     const double dist = std::sqrt(r2), inv = 1 / dist;
     const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
     const double h = dist - d;
-    const double uxi = vx[i] + hdt * px[i], uyi = vy[i] + hdt * py[i], uzi = vz[i] + hdt * pz[i];
-    const double vn = (vx[j] + hdt * px[j] - uxi) * nx + (vy[j] + hdt * py[j] - uyi) * ny +
-                      (vz[j] + hdt * pz[j] - uzi) * nz;
+    const double vn = (ux[j] - ux[i]) * nx + (uy[j] - uy[i]) * ny + (uz[j] - uz[i]) * nz;
     const double frac = contact_fraction(h, vn, dt);
     const double attract = vdw.force(h), spring = attract + stiff * h;  // -k delta
     const double fn = (h < 0 ? spring : attract) + frac * mu * vn;
@@ -132,6 +129,49 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
     fy[e] = fn * ny;
     fz[e] = fn * nz;
     power[e] = frac * mu * vn * vn;
+  }
+}
+
+// Slots [q0, q1) of a dense chunk, where most slots are near contact (a
+// plug): the force on the first partner of every pair with spring and
+// dashpot where it is near, in one pass instead of vdw_slots, near_slots
+// and contact_slots, and the dashpot power into power[q - q0]. The same
+// operations as in those kernels, selected lane by lane, so the forces and
+// powers are theirs bit for bit: near = within r_cut and h < near (what
+// near_slots finds from vdw_slots's gaps), the vdW force alone elsewhere
+// within r_cut, zero beyond; the power is +0 where not near.
+GRANVDW_CLONES void dense_slots(const SlotKernel& s, const ContactKernel& k, double near_gap, double* power,
+                                std::size_t q0, std::size_t q1) {
+  const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
+  const double *__restrict ux = k.ux, *__restrict uy = k.uy, *__restrict uz = k.uz;
+  const std::uint32_t *__restrict owner = s.owner, *__restrict partner = s.partner;
+  double *__restrict action = s.action, *__restrict pw = power;
+  const double lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, d = k.d, stiff = k.k, mu = k.mu;
+  const double dt = k.dt, rc2 = s.rc2, near = near_gap;
+  const Vdw::Uniform vdw = k.vdw;
+  constexpr double kFar = std::numeric_limits<double>::infinity();
+#pragma omp simd
+  for (std::size_t q = q0; q < q1; ++q) {
+    const std::uint32_t i = owner[q], j = partner[q];
+    const double dx = nearest_image(x[j] - x[i], hx, lx), dy = nearest_image(y[j] - y[i], hy, ly);
+    const double dz = z[j] - z[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const bool in = r2 < rc2;
+    const double dist = std::sqrt(r2), inv = 1 / dist;
+    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+    const double h = dist - d;
+    const bool touch = in && h < near;
+    const double vn = (ux[j] - ux[i]) * nx + (uy[j] - uy[i]) * ny + (uz[j] - uz[i]) * nz;
+    const double frac = contact_fraction(h, vn, dt);
+    const double attract = vdw.force(h), spring = attract + stiff * h;
+    const double contact = (h < 0 ? spring : attract) + frac * mu * vn;
+    const double fn = touch ? contact : attract;
+    double* a = action + kTermLanes * q;
+    a[0] = in ? fn * nx : 0.0;
+    a[1] = in ? fn * ny : 0.0;
+    a[2] = in ? fn * nz : 0.0;
+    a[3] = in ? h : kFar;
+    pw[q - q0] = touch ? frac * mu * vn * vn : 0.0;
   }
 }
 
@@ -230,7 +270,7 @@ void accelerations(const double* __restrict sums, double inv_m, double g, double
 }  // namespace
 
 void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
-  for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall}) v->resize(n);
+  for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall, &ux, &uy, &uz}) v->resize(n);
   terms.resize(kTermLanes * (pairs + n));
   sums.resize(kTermLanes * n);
   for (auto* v : {&near_slot, &near_first, &near_second}) v->resize(pairs);
@@ -246,9 +286,19 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   double* action = out.terms.data();
   const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
                           ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
-  const ContactKernel contacts{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
-                               s.ax.data(), s.ay.data(), s.az.data(), w.lx,        w.ly,        ff.d,
-                               ff.k,        ff.mu,       0.5 * dt,    dt,          ff.vdw.uniform()};
+  if (!out.predicted) {  // after a rebuild (the particles reordered) or at the start
+    const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+    for (std::size_t i = 0; i < n; ++i) {
+      out.ux[i] = s.vx[i] + hdt * s.ax[i];
+      out.uy[i] = s.vy[i] + hdt * s.ay[i];
+      out.uz[i] = s.vz[i] + hdt * s.az[i];
+    }
+    out.predicted = true;
+  }
+  const ContactKernel contacts{s.x.data(), s.y.data(), s.z.data(), out.ux.data(), out.uy.data(), out.uz.data(),
+                               w.lx,       w.ly,       ff.d,       ff.k,          ff.mu,         dt,
+                               ff.vdw.uniform()};
   const std::uint32_t* off = pairs.offset.data();
   const std::uint32_t* owner = vl.owner().data();
   const NeighborList& touching = vl.touching();
@@ -256,6 +306,19 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   // slots, and so its dashpot power, stay with one thread. A chunk's list
   // of near slots goes where its slots are in the scratch buffers.
   out.pair_ranges.run(n, [&](std::size_t begin, std::size_t end) {
+    const auto touch = static_cast<double>(touching.offset[end] - touching.offset[begin]);
+    if (touch >= out.dense_share * static_cast<double>(off[end] - off[begin])) {
+      double* power = out.near_power.data() + off[begin];
+      dense_slots(kernel, contacts, ff.near, power, off[begin], off[end]);
+      // Each row's powers in slot order from 0, as the sparse path adds its
+      // near slots: the others add +0.
+      for (std::size_t i = begin; i < end; ++i) {
+        double sum = 0;
+        for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) sum += power[q - off[begin]];
+        out.p_diss[i] = sum;
+      }
+      return false;
+    }
     vdw_slots(kernel, off[begin], off[end]);
     const NearList list{out.near_slot.data() + off[begin], out.near_first.data() + off[begin],
                         out.near_second.data() + off[begin]};

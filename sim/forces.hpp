@@ -43,6 +43,11 @@ struct ForceBuffers {
   std::vector<double> ax, ay, az;  // a^n
   std::vector<double> p_diss;      // dashpot power, each pair's charged to its first partner
   std::vector<double> p_wall;      // power the walls deliver
+  // u^n = v^{n-1/2} + dt/2 a^{n-1}, the velocity the pair dashpots see, as
+  // the move forms it for the next step (the same operations); `predicted`
+  // says they belong to the state as it is (not after a reorder).
+  std::vector<double> ux, uy, uz;
+  bool predicted = false;
   // The force terms of VerletList::terms(), kTermLanes each: x, y, z, then
   // for a pair slot its gap h (+inf beyond the cut-off), which marks the
   // slots near contact. Four lanes make a term one vector load.
@@ -55,6 +60,10 @@ struct ForceBuffers {
   // How each loop shares the particles among threads, learnt step by step:
   // the pair pass, the gather (with the move or the accelerations), the move.
   ThreadRanges pair_ranges, gather_ranges, move_ranges;
+  // A chunk whose touching slots are at least this share of its slots
+  // (a plug) runs the one-pass dense kernel; results are the same either
+  // way (tests/sim/dense_test.cpp sets 0 and 2 to compare).
+  double dense_share = 0.5;
   void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;

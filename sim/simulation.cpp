@@ -17,9 +17,9 @@ namespace {
 // a^{n-1} by a buffer swap after the loop, not a copy.) Branch-free, so that
 // it vectorises; cloned like the force kernels.
 struct MoveKernel {
-  double *x, *y, *z, *vx, *vy, *vz, *diss, *work, *ax, *ay, *az;
+  double *x, *y, *z, *vx, *vy, *vz, *diss, *work, *ax, *ay, *az, *px, *py, *pz;  // p: u^{n+1}
   const double *force, *pd, *pw, *rx, *ry, *rz;
-  double dt, lx, ly, limit2, inv_m, g;
+  double dt, hdt, lx, ly, limit2, inv_m, g;
 };
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(const MoveKernel& k, std::size_t begin,
@@ -28,9 +28,10 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
   double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
   double *__restrict diss = k.diss, *__restrict work = k.work;
   double *__restrict ax = k.ax, *__restrict ay = k.ay, *__restrict az = k.az;
+  double *__restrict px = k.px, *__restrict py = k.py, *__restrict pz = k.pz;
   const double *__restrict force = k.force, *__restrict pd = k.pd, *__restrict pw = k.pw;
   const double *__restrict rx = k.rx, *__restrict ry = k.ry, *__restrict rz = k.rz;
-  const double dt = k.dt, lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, limit2 = k.limit2;
+  const double dt = k.dt, hdt = k.hdt, lx = k.lx, ly = k.ly, hx = 0.5 * lx, hy = 0.5 * ly, limit2 = k.limit2;
   const double inv_m = k.inv_m, g = k.g;
   int stale = 0;
 #pragma omp simd reduction(| : stale)
@@ -41,21 +42,24 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
     ay[i] = a_y;
     az[i] = a_z;
     const double ux = vx[i] + dt * a_x, uy = vy[i] + dt * a_y, uz = vz[i] + dt * a_z;
-    double px = x[i] + dt * ux, py = y[i] + dt * uy;
-    const double pz = z[i] + dt * uz;
-    const double over_x = px >= lx ? -lx : 0.0, over_y = py >= ly ? -ly : 0.0;
-    px += px < 0 ? lx : over_x;
-    py += py < 0 ? ly : over_y;
-    x[i] = px;
-    y[i] = py;
-    z[i] = pz;
+    double nx = x[i] + dt * ux, ny = y[i] + dt * uy;
+    const double nz = z[i] + dt * uz;
+    const double over_x = nx >= lx ? -lx : 0.0, over_y = ny >= ly ? -ly : 0.0;
+    nx += nx < 0 ? lx : over_x;
+    ny += ny < 0 ? ly : over_y;
+    x[i] = nx;
+    y[i] = ny;
+    z[i] = nz;
     vx[i] = ux;
     vy[i] = uy;
     vz[i] = uz;
+    px[i] = ux + hdt * a_x;  // as pair_forces forms u from the state
+    py[i] = uy + hdt * a_y;
+    pz[i] = uz + hdt * a_z;
     diss[i] += dt * pd[i];
     work[i] += dt * pw[i];
-    const double dx = nearest_image(px - rx[i], hx, lx), dy = nearest_image(py - ry[i], hy, ly);
-    const double dz = pz - rz[i];
+    const double dx = nearest_image(nx - rx[i], hx, lx), dy = nearest_image(ny - ry[i], hy, ly);
+    const double dz = nz - rz[i];
     stale |= dx * dx + dy * dy + dz * dz > limit2;
   }
   return stale != 0;
@@ -64,9 +68,10 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
 MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Params& p, double g) {
   return {s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
           s.dissipated.data(), s.wall_work.data(), f.ax.data(), f.ay.data(), f.az.data(),
+          f.ux.data(), f.uy.data(), f.uz.data(),
           f.sums.data(), f.p_diss.data(), f.p_wall.data(),
           vl.ref_x().data(), vl.ref_y().data(), vl.ref_z().data(),
-          p.dt,        p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
+          p.dt,        0.5 * p.dt,  p.lx,        p.ly,        vl.rebuild_distance2(), 1 / p.m, g};
 }
 
 // The walls stroke within [-A, A] and [L - A, L + A] and act on centres
@@ -110,6 +115,7 @@ void Simulation::update_list(const Walls& w) {
   CellOrder cells;
   cells.compute(s_.x, s_.y, s_.z, b, verlet_.reach());
   if (!cells.sorted()) {
+    f_.predicted = false;
     const std::vector<std::uint32_t> order = cells.order();
     s_.reorder(order);
     cells.permute(order);
@@ -213,6 +219,7 @@ void Simulation::finish_step(bool stale) {
   s_.ay.swap(f_.ay);
   s_.az.swap(f_.az);
   stale_list_ = stale;
+  f_.predicted = true;  // the move formed u^{n+1}
   ++s_.step;
 }
 

@@ -50,6 +50,9 @@ class Simulation {
   Box box() const;  // walls at the current step
   double gravity(double t) const;
   const Thermo& thermo() const { return thermo_; }
+  // Which chunks take the one-pass dense kernel (ForceBuffers::dense_share);
+  // results do not depend on it.
+  void set_dense_share(double share) { f_.dense_share = share; }
   VerletList& verlet() { return verlet_; }
   const VerletList& verlet() const { return verlet_; }
 

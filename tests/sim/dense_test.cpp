@@ -1,0 +1,45 @@
+// The one-pass kernel of dense chunks (a plug: most slots near contact)
+// gives the forces of the sparse path, bit for bit: the same trajectory
+// whichever chunks take it, on 1 and 2 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "init.hpp"
+#include "simulation.hpp"
+
+namespace granvdw {
+namespace {
+
+State run_plug(int threads, double dense_share) {
+  Config c;
+  c.box.lx = 40;
+  c.box.ly = 10;
+  c.system.filling_fraction = 0.25;  // N = 3533, above the serial cut-off
+  c.init.mode = InitMode::crystal;
+  c.init.lattice = Lattice::fcc;
+  c.init.crystal_fraction = 0.8;
+  const Params p = derive(c);
+  omp_set_num_threads(threads);
+  Simulation sim(c, make_initial_state(c, p).state);
+  sim.set_dense_share(dense_share);
+  for (int n = 0; n < 600; ++n) sim.advance(n % 100 == 0);
+  EXPECT_GT(sim.thermo().pair_contacts, 1000);
+  return sim.state();
+}
+
+void expect_identical(const State& a, const State& b) {
+  ASSERT_EQ(a.size(), b.size());
+  const auto fa = a.fields(), fb = b.fields();
+  for (std::size_t f = 0; f < fa.size(); ++f)
+    for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ((*fa[f])[i], (*fb[f])[i]) << "field " << f << " particle " << i;
+}
+
+TEST(DenseKernel, GivesTheSparsePathsTrajectory) {
+  const State sparse = run_plug(1, 2.0), dense = run_plug(1, 0.0), chosen = run_plug(2, 0.5);
+  omp_set_num_threads(omp_get_num_procs());
+  expect_identical(sparse, dense);
+  expect_identical(sparse, chosen);
+}
+
+}  // namespace
+}  // namespace granvdw
