@@ -1,19 +1,18 @@
 #pragma once
 // How the per-step loops share particles among threads. Each thread owns one
-// contiguous range of particles and works through it from the front in
-// chunks of at most kStepChunk. Particles are in cell order, so a range is a
-// region of space and a thread seldom reads a cache line the other one wrote
-// in the previous loop: such reads cost ~200 ns each when the two cores sit
-// on different dies (a core-to-core round trip of 410-480 ns measured on this
-// project's VMs), where chunks dealt out round robin ran the thesis gas 1.9x
-// slower on 2 threads. The ranges follow the measured speeds of the previous
-// calls, since the two cores need not be equally fast and a plug makes some
-// particles dearer. What one call's jitter leaves over (an interrupt, a core
-// lent elsewhere for a while) a thread that has run out takes from the back
-// of the range before its own, whose particles border its own in space
-// (docs/performance.md: no gain on an idle machine, 1.1-1.2x with the other
-// core busy). Who runs which chunk never changes a result: every loop run
-// this way writes per-particle (or per-row) outputs only.
+// contiguous range of particles and works through it from the front in chunks
+// of at most kStepChunk. Particles are in cell order, so a range is a region
+// of space and a thread seldom reads a cache line the other one wrote in the
+// previous loop: such reads are dear when the two cores sit on different dies,
+// where chunks dealt out round robin made 2 threads slower than 1
+// (docs/performance.md, log). The ranges follow the measured speeds of the
+// previous calls, since the two cores need not be equally fast and a plug
+// makes some particles dearer. What one call's jitter leaves over (an
+// interrupt, a core lent elsewhere for a while) a thread that has run out
+// takes from the back of the range before its own, whose particles border its
+// own in space (it pays only with the other core busy: docs/performance.md).
+// Who runs which chunk never changes a result: every loop run this way writes
+// per-particle (or per-row) outputs only.
 #include <omp.h>
 
 #include <atomic>
@@ -27,7 +26,7 @@
 namespace granvdw {
 
 // Each chunk pays the set-up and tails of several vector loops, hence large
-// (4 % faster on cluster16 than 256 particles). A range's last chunks halve
+// (faster than 256 particles: docs/performance.md). A range's last chunks halve
 // down to kTailChunk, so that threads finish together.
 inline constexpr std::size_t kStepChunk = 1024, kTailChunk = 64;
 

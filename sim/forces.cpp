@@ -238,6 +238,22 @@ GRANVDW_CLONES void running_sums(const SumKernel& k, const std::size_t* from, co
     for (std::size_t e = from[s] + common; e < to[s]; ++e) add_term(k, acc[s], e);
 }
 
+// The rows [begin, end) one at a time, each in a loop over its terms: the
+// adds of running_sums in the same order from +0 (so the same sums, bit for
+// bit), with one store per row instead of one per term. For rows of many
+// terms (a plug), where the loop's exit is predictable.
+GRANVDW_CLONES void row_sums(const SumKernel& k, const std::uint32_t* offset, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
+    Lanes acc = {};
+    for (std::uint32_t e = offset[i]; e < offset[i + 1]; ++e) {
+      const std::uint32_t entry = k.index[e];
+      const Bits t = *reinterpret_cast<const Bits*>(k.term + kTermLanes * (entry & VerletList::kTermBits));
+      const std::int64_t sign = static_cast<std::int64_t>(entry & VerletList::kNegate) << 33;  // bit 30 -> 63
+      acc = acc + reinterpret_cast<Lanes>(t ^ sign);
+    }
+    *reinterpret_cast<Lanes*>(k.sums + kTermLanes * i) = acc;
+  }
+}
 // a^n of particles [begin, end) from their forces (as the move forms them).
 void accelerations(const double* __restrict sums, double inv_m, double g, double* __restrict ax,
                    double* __restrict ay, double* __restrict az, std::size_t begin, std::size_t end) {
@@ -333,12 +349,18 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
   const std::vector<std::uint32_t>& reached = vl.wall_rows();
   const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
   wall_terms(walls, {first, std::lower_bound(first, reached.end(), end)});
+  const SumKernel sums{terms.index.data(), vl.term_row().data(), term, out.sums.data()};
+  if (static_cast<double>(terms.offset[end] - terms.offset[begin]) >=
+      out.row_sum_terms * static_cast<double>(end - begin)) {
+    row_sums(sums, terms.offset.data(), begin, end);
+    return;
+  }
   std::size_t from[kStreams], to[kStreams];
   for (std::size_t k = 0; k < kStreams; ++k) {
     from[k] = terms.offset[begin + (end - begin) * k / kStreams];
     to[k] = terms.offset[begin + (end - begin) * (k + 1) / kStreams];
   }
-  running_sums(SumKernel{terms.index.data(), vl.term_row().data(), term, out.sums.data()}, from, to);
+  running_sums(sums, from, to);
 }
 
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,

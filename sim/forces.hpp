@@ -64,10 +64,12 @@ struct ForceBuffers {
   // How each loop shares the particles among threads, learnt step by step:
   // the pair pass, the gather (with the move or the accelerations), the move.
   ThreadRanges pair_ranges, gather_ranges, move_ranges;
-  // A chunk whose touching slots are at least this share of its slots
-  // (a plug) runs the one-pass dense kernel; results are the same either
-  // way (tests/sim/dense_test.cpp sets 0 and 2 to compare).
-  double dense_share = 0.5;
+  // Kernels for dense chunks (a plug), chosen per chunk; results are the
+  // same either way (tests/sim/dense_test.cpp compares): a chunk whose
+  // touching slots are at least dense_share of its slots runs the one-pass
+  // pair kernel, one whose rows hold at least row_sum_terms terms on average
+  // sums row by row.
+  double dense_share = 0.5, row_sum_terms = 8;
   void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;

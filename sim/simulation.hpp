@@ -50,9 +50,12 @@ class Simulation {
   Box box() const;  // walls at the current step
   double gravity(double t) const;
   const Thermo& thermo() const { return thermo_; }
-  // Which chunks take the one-pass dense kernel (ForceBuffers::dense_share);
-  // results do not depend on it.
-  void set_dense_share(double share) { f_.dense_share = share; }
+  // Which chunks take the kernels for dense chunks (ForceBuffers); results
+  // do not depend on it.
+  void set_dense_kernels(double dense_share, double row_sum_terms) {
+    f_.dense_share = dense_share;
+    f_.row_sum_terms = row_sum_terms;
+  }
   VerletList& verlet() { return verlet_; }
   const VerletList& verlet() const { return verlet_; }
 

@@ -1,6 +1,6 @@
-// The one-pass kernel of dense chunks (a plug: most slots near contact)
-// gives the forces of the sparse path, bit for bit: the same trajectory
-// whichever chunks take it, on 1 and 2 threads.
+// The kernels of dense chunks (a plug: most slots near contact, many terms
+// per row) give the forces of the sparse path, bit for bit: the same
+// trajectory whichever chunks take them, on 1 and 2 threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -10,7 +10,7 @@
 namespace granvdw {
 namespace {
 
-State run_plug(int threads, double dense_share) {
+State run_plug(int threads, double dense_share, double row_sum_terms) {
   Config c;
   c.box.lx = 40;
   c.box.ly = 10;
@@ -21,7 +21,7 @@ State run_plug(int threads, double dense_share) {
   const Params p = derive(c);
   omp_set_num_threads(threads);
   Simulation sim(c, make_initial_state(c, p).state);
-  sim.set_dense_share(dense_share);
+  sim.set_dense_kernels(dense_share, row_sum_terms);
   for (int n = 0; n < 600; ++n) sim.advance(n % 100 == 0);
   EXPECT_GT(sim.thermo().pair_contacts, 1000);
   return sim.state();
@@ -34,8 +34,8 @@ void expect_identical(const State& a, const State& b) {
     for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ((*fa[f])[i], (*fb[f])[i]) << "field " << f << " particle " << i;
 }
 
-TEST(DenseKernel, GivesTheSparsePathsTrajectory) {
-  const State sparse = run_plug(1, 2.0), dense = run_plug(1, 0.0), chosen = run_plug(2, 0.5);
+TEST(DenseKernels, GiveTheSparsePathsTrajectory) {
+  const State sparse = run_plug(1, 2.0, 1e9), dense = run_plug(1, 0.0, 0.0), chosen = run_plug(2, 0.5, 8.0);
   omp_set_num_threads(omp_get_num_procs());
   expect_identical(sparse, dense);
   expect_identical(sparse, chosen);
