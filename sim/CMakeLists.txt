@@ -7,10 +7,12 @@ add_library(granvdw_sim STATIC
   init.cpp
   output_lock.cpp
   progress.cpp
+  reference_forces.cpp
   run.cpp
   signals.cpp
   simulation.cpp
   state.cpp
+  thermo.cpp
   verlet_list.cpp
 )
 target_include_directories(granvdw_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

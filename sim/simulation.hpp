@@ -11,20 +11,10 @@
 #include "granvdw/config.hpp"
 #include "granvdw/params.hpp"
 #include "state.hpp"
+#include "thermo.hpp"
 #include "verlet_list.hpp"
 
 namespace granvdw {
-
-// Observables of step n (energies with v^n = (v^{n-1/2} + v^{n+1/2})/2).
-struct Thermo {
-  std::int64_t step = 0;
-  double time = 0;
-  double kinetic = 0, elastic = 0, vdw = 0, gravity = 0, total = 0;
-  double wall_work = 0, dissipated = 0;  // cumulative since step 0
-  std::int64_t pair_contacts = 0, wall_contacts = 0, bonds = 0;
-  double max_overlap = 0;  // d
-  double zlo = 0, zhi = 0;
-};
 
 class Simulation {
  public:
@@ -46,8 +36,12 @@ class Simulation {
   // Positions r^n and velocities v^n of a measured step, in id order.
   std::array<std::vector<double>, 6> frame_by_id() const;
   std::int64_t step() const { return s_.step; }
-  double time() const { return static_cast<double>(s_.step) * p_.dt; }
+  double time() const { return static_cast<double>(s_.step) * p_.run.dt; }
   Box box() const;  // walls at the current step
+  Walls walls() const;  // walls and their velocity at the current step
+  // The force kernel's outputs of the last compute(): forces on each
+  // particle (ForceBuffers::sums), powers; for checks against a reference.
+  const ForceBuffers& forces() const { return f_; }
   double gravity(double t) const;
   const Thermo& thermo() const { return thermo_; }
   // Which chunks take the kernels for dense chunks (ForceBuffers); results
@@ -60,7 +54,6 @@ class Simulation {
   const VerletList& verlet() const { return verlet_; }
 
  private:
-  Walls walls_now() const;
   void update_list(const Walls& w);
   void finish_step(bool stale);
   Params p_;
@@ -71,7 +64,7 @@ class Simulation {
   ForceBuffers f_;
   bool check_list_ = true;  // full displacement check before the next step
   bool stale_list_ = false;  // move() saw a particle go beyond skin/2
-  std::vector<double> ux_, uy_, uz_;  // v^n of a measured step
+  std::array<std::vector<double>, 3> u_;  // v^n of a measured step
   Thermo thermo_;
 };
 
