@@ -6,6 +6,7 @@ granvdw_test(test_init SOURCES init_test.cpp LIBS granvdw_sim)
 granvdw_test(test_chunks SOURCES chunks_test.cpp LIBS granvdw_sim)
 granvdw_test(test_cell_order SOURCES cell_order_test.cpp LIBS granvdw_sim)
 granvdw_test(test_guard SOURCES guard_test.cpp LIBS granvdw_sim)
+granvdw_test(test_dense SOURCES dense_test.cpp LIBS granvdw_sim)
 
 # The force kernels against the all-pairs reference: once as shipped (the
 # clone chosen at load time), and once per clone, forces.cpp compiled with
