@@ -88,11 +88,8 @@ void CellOrder::build_half_list(std::span<const double> x, std::span<const doubl
       for (int k = 0; k < nruns; ++k)
         // Branch-free, and the same arithmetic as build_half_neighbor_list.
         for (std::uint32_t j = std::max(runs[k].begin, static_cast<std::uint32_t>(i + 1)); j < runs[k].end; ++j) {
-          double dx = x[j] - xi, dy = y[j] - yi;
+          const double dx = minimum_image(x[j] - xi, hx, lx), dy = minimum_image(y[j] - yi, hy, ly);
           const double dz = z[j] - zi;
-          const double below_x = dx < -hx ? -lx : 0.0, below_y = dy < -hy ? -ly : 0.0;
-          dx -= dx > hx ? lx : below_x;
-          dy -= dy > hy ? ly : below_y;
           row[m] = j;
           m += dx * dx + dy * dy + dz * dz < rc2;
         }

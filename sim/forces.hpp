@@ -28,10 +28,7 @@ struct ForceField {
 
 // Minimum image of a coordinate difference (|dx| < 1.5 l), rounding as
 // Box::minimum_image, as two selects that vector lanes can run.
-inline double nearest_image(double dx, double half, double l) {
-  const double below = dx < -half ? -l : 0.0;
-  return dx - (dx > half ? l : below);
-}
+inline double nearest_image(double dx, double half, double l) { return minimum_image(dx, half, l); }
 
 struct Walls {
   double zlo, zhi, velocity;

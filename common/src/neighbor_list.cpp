@@ -134,12 +134,8 @@ void build_list(std::span<const double> x, std::span<const double> y, std::span<
       const double xi = x[i], yi = y[i], zi = z[i];
       for (int k = 0; k < nc; ++k)
         for (std::uint32_t j : near[k]) {
-          double dx = x[j] - xi, dy = y[j] - yi;
+          const double dx = minimum_image(x[j] - xi, hx, box.lx), dy = minimum_image(y[j] - yi, hy, box.ly);
           const double dz = z[j] - zi;
-          // Box::minimum_image as selects
-          const double below_x = dx < -hx ? -box.lx : 0.0, below_y = dy < -hy ? -box.ly : 0.0;
-          dx -= dx > hx ? box.lx : below_x;
-          dy -= dy > hy ? box.ly : below_y;
           row[m] = j;
           m += (dx * dx + dy * dy + dz * dz < rc2) & (j != i) & (!half || j > i);
         }

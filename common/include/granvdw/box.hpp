@@ -4,6 +4,15 @@
 
 namespace granvdw {
 
+// Minimum image of one coordinate difference along a periodic edge l (half =
+// l / 2); valid for |dx| < 1.5 l, which holds for differences of wrapped
+// coordinates. Two selects rather than branches, so that vector lanes can run
+// it; the one definition that every pair loop uses.
+inline double minimum_image(double dx, double half, double l) {
+  const double below = dx < -half ? -l : 0.0;
+  return dx - (dx > half ? l : below);
+}
+
 struct Box {
   double lx = 0, ly = 0;    // periodic edges
   double zlo = 0, zhi = 0;  // wall planes at this instant
@@ -11,11 +20,10 @@ struct Box {
   double lz() const { return zhi - zlo; }
   double volume() const { return lx * ly * lz(); }
 
-  // Minimum image in the periodic directions; valid for |d| < 1.5 L, which
-  // holds for differences of wrapped coordinates.
+  // Minimum image in the periodic directions (granvdw::minimum_image).
   void minimum_image(double& dx, double& dy) const {
-    if (dx > 0.5 * lx) dx -= lx; else if (dx < -0.5 * lx) dx += lx;
-    if (dy > 0.5 * ly) dy -= ly; else if (dy < -0.5 * ly) dy += ly;
+    dx = granvdw::minimum_image(dx, 0.5 * lx, lx);
+    dy = granvdw::minimum_image(dy, 0.5 * ly, ly);
   }
   static double wrap(double x, double l) {
     x = std::fmod(x, l);
