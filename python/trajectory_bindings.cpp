@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "classify_cli.hpp"
 #include "classify_report.hpp"
 #include "granvdw/error.hpp"
-#include "phase/classify_cli.hpp"
 #include "phase/run_classifier.hpp"
 #include "trajectory_input.hpp"
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "classify_cli.hpp"
 #include "classify_report.hpp"
 #include "commands.hpp"
 #include "granvdw/error.hpp"
@@ -13,7 +14,6 @@
 #include "io/json_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/text_writer.hpp"
-#include "phase/classify_cli.hpp"
 #include "phase/phase_table.hpp"
 #include "phase/run_classifier.hpp"
 

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "classify_cli.hpp"
 #include "commands.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
@@ -17,7 +18,6 @@
 #include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/boundary_fit.hpp"
-#include "phase/classify_cli.hpp"
 #include "phase/phase_table.hpp"
 #include "phase/run_classifier.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // The command-line options of a classification, shared by the classify and
-// table commands of granvdw-analyze (the only CLI11 code of this folder; it
-// is header-only so that the library itself does not need CLI11).
+// table commands of granvdw-analyze and the Python module's classify(); the
+// phase library (analysis/phase) knows nothing of the command line.
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
