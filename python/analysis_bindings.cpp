@@ -190,13 +190,7 @@ CSV of `granvdw-analyze particles` for the same frame and settings.
 
 compute() releases the GIL; use one FrameAnalysis per Python thread.)";
 
-}  // namespace
-
-void bind_analysis(py::module_& m) {
-  m.attr("__version__") = kVersion;
-  auto& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
-  error.doc() = "A granvdw input or analysis error; the message (the CLI's) names the file, key or frame at fault.";
-
+void bind_threads(py::module_& m) {
   m.def(
       "set_num_threads",
       [](int n) {
@@ -207,7 +201,9 @@ void bind_analysis(py::module_& m) {
   m.def(
       "get_num_threads", [] { return omp_get_max_threads(); },
       "OpenMP threads a computation in this Python thread uses.");
+}
 
+void bind_box(py::module_& m) {
   py::class_<Box>(m, "Box", R"(The slab: periodic in x and y, walls at z_lo and z_hi.
 
 Box(lx, ly, walls=(z_lo, z_hi)). granvdw's analysis knows only this
@@ -228,42 +224,11 @@ supported. Lengths in any unit, the same as positions and the diameter.)")
                std::string(py::repr(py::float_(b.ly))) + ", walls=(" + std::string(py::repr(py::float_(b.zlo))) + ", " +
                std::string(py::repr(py::float_(b.zhi))) + "))";
       });
+}
 
-  auto fa = py::class_<PyFrameAnalysis>(m, "FrameAnalysis", kFrameAnalysisDoc)
-                .def(py::init<const Box&, double, double, double, int>(), py::arg("box"), py::arg("diameter"),
-                     py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6)
-                .def(
-                    "compute",
-                    [](py::object self, const py::array_t<double, py::array::c_style | py::array::forcecast>& positions,
-                       std::optional<Box> box, std::optional<int> threads) {
-                      self.cast<PyFrameAnalysis&>().compute(positions, box, threads);
-                      return self;
-                    },
-                    py::arg("positions"), py::kw_only(), py::arg("box") = py::none(), py::arg("threads") = py::none(),
-                    R"(Analyse one frame; returns self.
-
-positions  (N, 3) array, same length unit as box and diameter; x and y
-           are wrapped into the periodic box
-box        this frame's Box (walls move), replacing the one given so far
-threads    OpenMP threads for this call (default: granvdw.get_num_threads())
-
-Raises granvdw.Error for what the CLI refuses (a particle outside the
-walls, coincident particles, ...).)")
-                .def_property_readonly("box", &PyFrameAnalysis::box)
-                .def_property_readonly("diameter", &PyFrameAnalysis::diameter)
-                .def_property_readonly("rc", [](const PyFrameAnalysis& s) { return s.settings().rc; })
-                .def_property_readonly("dc", [](const PyFrameAnalysis& s) { return s.settings().d_c; })
-                .def_property_readonly("xi_min", [](const PyFrameAnalysis& s) { return s.settings().xi_min; })
-                .def_property_readonly(
-                    "cutoff", [](const PyFrameAnalysis& s) { return s.analysis().cutoff(); }, "r_c d of the last frame")
-                .def_property_readonly("N", [](const PyFrameAnalysis& s) { return s.analysis().size(); });
-  for (const ParticleField& f : particle_fields()) {
-    const std::string name = f.name;
-    if (name == "x" || name == "y" || name == "z") continue;
-    fa.def_property_readonly(
-        f.name, [name](PyFrameAnalysis& s) { return field_array(s, name); },
-        (std::string(f.description) + " [" + f.unit + "]").c_str());
-  }
+// The whole-frame results: positions, global order, clusters, the row of
+// observables, g(r) and the profiles.
+void bind_frame_results(py::class_<PyFrameAnalysis>& fa) {
   fa.def_property_readonly(
         "positions",
         [](PyFrameAnalysis& s) {
@@ -319,6 +284,58 @@ walls, coincident particles, ...).)")
       .def_property_readonly(
           "profile_z", [](PyFrameAnalysis& s) { return profile_dict(s.observables().profile_z()); },
           "density profile along z (bins of d/4) of this frame");
+}
+
+// FrameAnalysis: settings, compute(), one property per particle field, and
+// the whole-frame results.
+void bind_frame_analysis(py::module_& m) {
+  auto fa = py::class_<PyFrameAnalysis>(m, "FrameAnalysis", kFrameAnalysisDoc)
+                .def(py::init<const Box&, double, double, double, int>(), py::arg("box"), py::arg("diameter"),
+                     py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6)
+                .def(
+                    "compute",
+                    [](py::object self, const py::array_t<double, py::array::c_style | py::array::forcecast>& positions,
+                       std::optional<Box> box, std::optional<int> threads) {
+                      self.cast<PyFrameAnalysis&>().compute(positions, box, threads);
+                      return self;
+                    },
+                    py::arg("positions"), py::kw_only(), py::arg("box") = py::none(), py::arg("threads") = py::none(),
+                    R"(Analyse one frame; returns self.
+
+positions  (N, 3) array, same length unit as box and diameter; x and y
+           are wrapped into the periodic box
+box        this frame's Box (walls move), replacing the one given so far
+threads    OpenMP threads for this call (default: granvdw.get_num_threads())
+
+Raises granvdw.Error for what the CLI refuses (a particle outside the
+walls, coincident particles, ...).)")
+                .def_property_readonly("box", &PyFrameAnalysis::box)
+                .def_property_readonly("diameter", &PyFrameAnalysis::diameter)
+                .def_property_readonly("rc", [](const PyFrameAnalysis& s) { return s.settings().rc; })
+                .def_property_readonly("dc", [](const PyFrameAnalysis& s) { return s.settings().d_c; })
+                .def_property_readonly("xi_min", [](const PyFrameAnalysis& s) { return s.settings().xi_min; })
+                .def_property_readonly(
+                    "cutoff", [](const PyFrameAnalysis& s) { return s.analysis().cutoff(); }, "r_c d of the last frame")
+                .def_property_readonly("N", [](const PyFrameAnalysis& s) { return s.analysis().size(); });
+  for (const ParticleField& f : particle_fields()) {
+    const std::string name = f.name;
+    if (name == "x" || name == "y" || name == "z") continue;
+    fa.def_property_readonly(
+        f.name, [name](PyFrameAnalysis& s) { return field_array(s, name); },
+        (std::string(f.description) + " [" + f.unit + "]").c_str());
+  }
+  bind_frame_results(fa);
+}
+
+}  // namespace
+
+void bind_analysis(py::module_& m) {
+  m.attr("__version__") = kVersion;
+  auto& error = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
+  error.doc() = "A granvdw input or analysis error; the message (the CLI's) names the file, key or frame at fault.";
+  bind_threads(m);
+  bind_box(m);
+  bind_frame_analysis(m);
 }
 
 }  // namespace granvdw::python

@@ -97,72 +97,65 @@ void check_trajectory(const std::string& traj, const std::string& ckpt_path, con
   rows_reach(t.thermo_steps, written.output.thermo_every, cfg.output.thermo_every, "thermo row");
 }
 
-}  // namespace
-
-int run(const RunOptions& opt) {
-  h5::skip_exit_close();
-  log::set_quiet(opt.quiet);
-  Config cfg = load_config(opt.config_path, opt.overrides);
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  if (opt.output.empty()) fail("-o", "an output trajectory is required");
-  const std::string ckpt_path = checkpoint_path(opt.output);
-  // Before anything of a previous run is read or replaced.
-  std::optional<OutputLock> lock;
-  if (!opt.dry_run) lock.emplace(opt.output);
-
+// Where a run starts: its configuration (a resumed run's as checkpointed, with
+// the new length and output), its first state and what it continues.
+struct Start {
+  Config cfg;
   State initial;
   std::string rng_state, origin;
   std::optional<Checkpoint> ckpt;
-  bool new_file = true;
-  if (opt.resume) {
-    // A checkpoint without its trajectory (a run carried to another machine as its
-    // checkpoint alone) continues into a new trajectory that starts at the checkpoint.
-    if (!std::filesystem::exists(opt.output) && !std::filesystem::exists(ckpt_path))
-      fail(opt.output, "no trajectory and no checkpoint " + ckpt_path + " to resume");
-    new_file = !std::filesystem::exists(opt.output);
-    ckpt = read_checkpoint(ckpt_path);
-    const Config saved = parse_config(ckpt->config_toml, ckpt_path);
-    std::vector<std::string> bad;
-    for (const auto& key : differing_keys(saved, cfg)) {
-      const bool n_from_file = saved.init.mode == InitMode::file && key.rfind("system.", 0) == 0;
-      if (!may_change_on_resume(key) && !n_from_file) bad.push_back(key);
-    }
-    if (!bad.empty())
-      fail(opt.config_path, "differs from the checkpointed run in " + join(bad) +
-                                " (only run.steps and output.* may change on --resume)");
-    const Config requested = cfg;
-    cfg = saved;
-    cfg.run.steps = requested.run.steps;
-    cfg.output = requested.output;
-    validate_checkpoint(ckpt_path, *ckpt, derive(cfg), cfg.run.steps);
-    if (!new_file) check_trajectory(opt.output, ckpt_path, *ckpt, saved, cfg);
-    initial = ckpt->state;
-    rng_state = ckpt->rng_state;
-    origin = "resumed from " + ckpt_path + " at step " + std::to_string(initial.step) +
-             (new_file ? " into a new trajectory" : "");
-  } else {
-    if (std::filesystem::exists(opt.output) && !opt.force)
-      fail(opt.output, "exists; refusing to overwrite a trajectory (use --force, or --resume to continue it)");
-    InitialState init = make_initial_state(cfg, derive(cfg));
-    if (cfg.init.mode == InitMode::file) {  // N is the file's
-      cfg.system.n_particles = static_cast<std::int64_t>(init.state.size());
-      cfg.system.filling_fraction.reset();
-    }
-    initial = std::move(init.state);
-    rng_state = init.rng_state;
-    origin = init.description;
+  bool new_file = true;  // no trajectory to append to
+};
+
+// A resumed run: the checkpoint must belong to this configuration (but for
+// run.steps and output.*) and to the trajectory it continues, if there is one.
+// A checkpoint without its trajectory (a run carried to another machine as its
+// checkpoint alone) continues into a new trajectory that starts at the checkpoint.
+Start resumed_start(const RunOptions& opt, const Config& requested, const std::string& ckpt_path) {
+  if (!std::filesystem::exists(opt.output) && !std::filesystem::exists(ckpt_path))
+    fail(opt.output, "no trajectory and no checkpoint " + ckpt_path + " to resume");
+  Start st;
+  st.new_file = !std::filesystem::exists(opt.output);
+  st.ckpt = read_checkpoint(ckpt_path);
+  const Config saved = parse_config(st.ckpt->config_toml, ckpt_path);
+  std::vector<std::string> bad;
+  for (const auto& key : differing_keys(saved, requested)) {
+    const bool n_from_file = saved.init.mode == InitMode::file && key.rfind("system.", 0) == 0;
+    if (!may_change_on_resume(key) && !n_from_file) bad.push_back(key);
   }
-  const Params p = derive(cfg);
-  const std::string config_toml = to_toml(cfg);
+  if (!bad.empty())
+    fail(opt.config_path, "differs from the checkpointed run in " + join(bad) +
+                              " (only run.steps and output.* may change on --resume)");
+  st.cfg = saved;
+  st.cfg.run.steps = requested.run.steps;
+  st.cfg.output = requested.output;
+  validate_checkpoint(ckpt_path, *st.ckpt, derive(st.cfg), st.cfg.run.steps);
+  if (!st.new_file) check_trajectory(opt.output, ckpt_path, *st.ckpt, saved, st.cfg);
+  st.initial = st.ckpt->state;
+  st.rng_state = st.ckpt->rng_state;
+  st.origin = "resumed from " + ckpt_path + " at step " + std::to_string(st.initial.step) +
+              (st.new_file ? " into a new trajectory" : "");
+  return st;
+}
 
-  log::info(std::string("granvdw-sim ") + kVersion + "  config " + opt.config_path + "  ->  " + opt.output);
-  log::info(describe(p) + "  threads             = " + std::to_string(omp_get_max_threads()) +
-            "\n  initial state       = " + origin);
-  if (opt.dry_run) return 0;
+// A new run: its initial state as the configuration asks (N is a start file's).
+Start fresh_start(const RunOptions& opt, Config cfg) {
+  if (std::filesystem::exists(opt.output) && !opt.force)
+    fail(opt.output, "exists; refusing to overwrite a trajectory (use --force, or --resume to continue it)");
+  InitialState init = make_initial_state(cfg, derive(cfg));
+  if (cfg.init.mode == InitMode::file) {
+    cfg.system.n_particles = static_cast<std::int64_t>(init.state.size());
+    cfg.system.filling_fraction.reset();
+  }
+  Start st;
+  st.cfg = std::move(cfg);
+  st.initial = std::move(init.state);
+  st.rng_state = init.rng_state;
+  st.origin = init.description;
+  return st;
+}
 
-  Simulation sim(cfg, std::move(initial));
-  if (ckpt) sim.verlet().build_from(ckpt->ref_x, ckpt->ref_y, ckpt->ref_z, sim.box());
-
+H5mdLayout output_layout(const Simulation& sim, const Params& p, const Config& cfg, const std::string& config_toml) {
   H5mdLayout layout;
   layout.n = sim.state().size();
   layout.lx = p.lx;
@@ -172,105 +165,191 @@ int run(const RunOptions& opt) {
   layout.double_precision = cfg.output.double_precision;
   layout.config_toml = config_toml;
   layout.observables = observables();
-  const std::int64_t first = sim.step();
-  H5mdWriter out = new_file ? H5mdWriter::create(opt.output, layout, opt.force)
-                            : H5mdWriter::append(opt.output, layout, first - 1);
-  if (!ckpt && std::filesystem::exists(ckpt_path)) std::filesystem::remove(ckpt_path);
+  return layout;
+}
 
-  signals::install();
-  const auto& o = cfg.output;
-  const std::int64_t last = cfg.run.steps;
-  auto due = [](std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; };
-  Progress progress(first, last, sim.state().size(), !opt.quiet, opt.progress_every);
-  int exit_code = 0;
-  std::int64_t ckpt_step = ckpt ? first : -1;  // of the checkpoint on disk
+// The stepping loop from the first step to the last: output at its cadence,
+// checkpoints, signals and the guard.
+class Loop {
+ public:
+  Loop(Simulation& sim, H5mdWriter& out, const Config& cfg, const RunOptions& opt, const std::string& ckpt_path,
+       const std::string& config_toml, const std::string& rng_state, bool resumed)
+      : sim_(sim),
+        out_(out),
+        cfg_(cfg),
+        opt_(opt),
+        ckpt_path_(ckpt_path),
+        config_toml_(config_toml),
+        rng_state_(rng_state),
+        first_(sim.step()),
+        progress_(first_, cfg.run.steps, sim.state().size(), !opt.quiet, opt.progress_every),
+        ckpt_step_(resumed ? first_ : -1),
+        good_{{}, {}, {}, {}, config_toml, rng_state} {}
+
+  // Returns the exit code; throws Error on a fault, naming the checkpoint kept.
+  int run() {
+    try {
+      while (step()) {
+      }
+      if (!fault_.empty()) stop_on_fault();
+      out_.close();
+    } catch (const Error& e) {
+      if (!fault_.empty()) throw;
+      std::string what = e.what();
+      if (ckpt_step_ >= 0)
+        what += "; the checkpoint " + ckpt_path_ + " of step " + std::to_string(ckpt_step_) + " is kept";
+      throw Error(what);
+    }
+    return exit_code_;
+  }
+
+  std::int64_t first() const { return first_; }
+  Progress& progress() { return progress_; }
+
+ private:
+  static bool due(std::int64_t n, std::int64_t every) { return every > 0 && n % every == 0; }
+
+  void checkpoint(const Checkpoint& c) {
+    write_checkpoint(ckpt_path_, c);
+    ckpt_step_ = c.state.step;
+  }
+
+  // Step n: checkpoint, signal, output as due, then on to n + 1. Returns
+  // false when the run ends here (the last step, a signal or a fault).
+  bool step() {
+    const auto& o = cfg_.output;
+    const std::int64_t last = cfg_.run.steps;
+    const std::int64_t n = sim_.step();
+    const int sig = signals::pending();
+    const bool checkpoint_due = n != first_ && due(n, o.checkpoint_every);
+    if (checkpoint_due || sig != 0 || n == last) {  // never a non-finite checkpoint
+      if (auto bad = non_finite_particle(sim_.state())) {
+        fault_ = *bad;
+        return false;
+      }
+    }
+    if (checkpoint_due) checkpoint(snapshot(sim_, config_toml_, rng_state_));
+    if (sig != 0) {
+      checkpoint(snapshot(sim_, config_toml_, rng_state_));
+      progress_.finish();
+      log::warn("interrupted by signal " + std::to_string(sig) + " at step " + std::to_string(n) +
+                "; checkpoint written, continue with --resume");
+      exit_code_ = 128 + sig;
+      return false;
+    }
+    const bool thermo = due(n, o.thermo_every), frame = due(n, o.snapshot_every);
+    if (!thermo && !frame && n != last) {
+      sim_.advance();
+      progress_.update(n, sim_.time());
+      return true;
+    }
+    if ((thermo || frame) && !measure()) return false;
+    write_output(n, thermo, frame);
+    if (n == last) {
+      checkpoint(snapshot(sim_, config_toml_, rng_state_));
+      return false;
+    }
+    sim_.move();
+    progress_.update(n, sim_.time());
+    return true;
+  }
+
+  // Measures step n; false on a fault, else the state is the last good one.
+  bool measure() {
+    sim_.compute(true);
+    if (auto bad = find_fault(sim_)) {
+      fault_ = *bad;
+      return false;
+    }
+    take_snapshot(good_, sim_);
+    have_good_ = true;
+    return true;
+  }
+
+  void write_output(std::int64_t n, bool thermo, bool frame) {
+    const Thermo& t = sim_.thermo();
+    if (thermo) out_.write_observables(n, t.time, row(t));
+    if (frame) {
+      const auto f = sim_.frame_by_id();
+      out_.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(),
+                       t.zlo, t.zhi);
+    }
+  }
+
+  // A fault stops the run with the last good state as its checkpoint.
+  [[noreturn]] void stop_on_fault() {
+    progress_.finish();
+    out_.close();
+    std::string what = "step " + std::to_string(sim_.step()) + ": " + fault_ + "; run stopped";
+    if (have_good_) {
+      checkpoint(good_);
+      what += ", the checkpoint " + ckpt_path_ + " holds the last good state (step " +
+              std::to_string(good_.state.step) + ")";
+    } else {
+      what += " (no earlier good state to checkpoint)";
+    }
+    fail(opt_.output, what);
+  }
+
+  Simulation& sim_;
+  H5mdWriter& out_;
+  const Config& cfg_;
+  const RunOptions& opt_;
+  const std::string &ckpt_path_, &config_toml_, &rng_state_;
+  const std::int64_t first_;
+  Progress progress_;
+  int exit_code_ = 0;
+  std::int64_t ckpt_step_;  // of the checkpoint on disk
   // The state of the last measured step that passed the guard: what a
   // stopped run leaves as its checkpoint.
-  Checkpoint good{{}, {}, {}, {}, config_toml, rng_state};
-  bool have_good = false;
-  std::string fault;
-  auto checkpoint = [&](const Checkpoint& c) {
-    write_checkpoint(ckpt_path, c);
-    ckpt_step = c.state.step;
-  };
-  try {
-    for (;;) {
-      const std::int64_t n = sim.step();
-      const int sig = signals::pending();
-      const bool checkpoint_due = n != first && due(n, o.checkpoint_every);
-      if (checkpoint_due || sig != 0 || n == last) {  // never a non-finite checkpoint
-        if (auto bad = non_finite_particle(sim.state())) {
-          fault = *bad;
-          break;
-        }
-      }
-      if (checkpoint_due) checkpoint(snapshot(sim, config_toml, rng_state));
-      if (sig != 0) {
-        checkpoint(snapshot(sim, config_toml, rng_state));
-        progress.finish();
-        log::warn("interrupted by signal " + std::to_string(sig) + " at step " + std::to_string(n) +
-                  "; checkpoint written, continue with --resume");
-        exit_code = 128 + sig;
-        break;
-      }
-      const bool thermo = due(n, o.thermo_every), frame = due(n, o.snapshot_every);
-      if (!thermo && !frame && n != last) {
-        sim.advance();
-        progress.update(n, sim.time());
-        continue;
-      }
-      if (thermo || frame) {
-        sim.compute(true);
-        if (auto bad = find_fault(sim)) {
-          fault = *bad;
-          break;
-        }
-        take_snapshot(good, sim);
-        have_good = true;
-      }
-      const Thermo& t = sim.thermo();
-      if (thermo) out.write_observables(n, t.time, row(t));
-      if (frame) {
-        const auto f = sim.frame_by_id();
-        out.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(),
-                        t.zlo, t.zhi);
-      }
-      if (n == last) {
-        checkpoint(snapshot(sim, config_toml, rng_state));
-        break;
-      }
-      sim.move();
-      progress.update(n, sim.time());
-    }
-    if (!fault.empty()) {
-      progress.finish();
-      out.close();
-      std::string what = "step " + std::to_string(sim.step()) + ": " + fault + "; run stopped";
-      if (have_good) {
-        checkpoint(good);
-        what += ", the checkpoint " + ckpt_path + " holds the last good state (step " +
-                std::to_string(good.state.step) + ")";
-      } else {
-        what += " (no earlier good state to checkpoint)";
-      }
-      fail(opt.output, what);
-    }
-    out.close();
-  } catch (const Error& e) {
-    if (!fault.empty()) throw;
-    std::string what = e.what();
-    if (ckpt_step >= 0)
-      what += "; the checkpoint " + ckpt_path + " of step " + std::to_string(ckpt_step) + " is kept";
-    throw Error(what);
-  }
-  xdmf::refresh_beside(opt.output);  // for ParaView, which reads no H5MD
-  progress.finish();
-  const double secs = progress.elapsed();
+  Checkpoint good_;
+  bool have_good_ = false;
+  std::string fault_;
+};
+
+void report(Loop& loop, const Simulation& sim) {
+  loop.progress().finish();
+  const double secs = loop.progress().elapsed();
   char buf[256];
   std::snprintf(buf, sizeof buf, "done: %lld steps in %.2f s, %.3g particle-steps/s, %lld neighbour-list builds",
-                static_cast<long long>(sim.step() - first), secs, progress.particle_steps_per_second(sim.step()),
-                static_cast<long long>(sim.verlet().builds()));
+                static_cast<long long>(sim.step() - loop.first()), secs,
+                loop.progress().particle_steps_per_second(sim.step()), static_cast<long long>(sim.verlet().builds()));
   log::info(buf);
+}
+
+}  // namespace
+
+int run(const RunOptions& opt) {
+  h5::skip_exit_close();
+  log::set_quiet(opt.quiet);
+  Config requested = load_config(opt.config_path, opt.overrides);
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  if (opt.output.empty()) fail("-o", "an output trajectory is required");
+  const std::string ckpt_path = checkpoint_path(opt.output);
+  // Before anything of a previous run is read or replaced.
+  std::optional<OutputLock> lock;
+  if (!opt.dry_run) lock.emplace(opt.output);
+
+  Start st = opt.resume ? resumed_start(opt, requested, ckpt_path) : fresh_start(opt, std::move(requested));
+  const Params p = derive(st.cfg);
+  const std::string config_toml = to_toml(st.cfg);
+  log::info(std::string("granvdw-sim ") + kVersion + "  config " + opt.config_path + "  ->  " + opt.output);
+  log::info(describe(p) + "  threads             = " + std::to_string(omp_get_max_threads()) +
+            "\n  initial state       = " + st.origin);
+  if (opt.dry_run) return 0;
+
+  Simulation sim(st.cfg, std::move(st.initial));
+  if (st.ckpt) sim.restore_list(st.ckpt->ref_x, st.ckpt->ref_y, st.ckpt->ref_z);
+  const H5mdLayout layout = output_layout(sim, p, st.cfg, config_toml);
+  H5mdWriter out = st.new_file ? H5mdWriter::create(opt.output, layout, opt.force)
+                               : H5mdWriter::append(opt.output, layout, sim.step() - 1);
+  if (!st.ckpt && std::filesystem::exists(ckpt_path)) std::filesystem::remove(ckpt_path);
+
+  signals::install();
+  Loop loop(sim, out, st.cfg, opt, ckpt_path, config_toml, st.rng_state, st.ckpt.has_value());
+  const int exit_code = loop.run();
+  xdmf::refresh_beside(opt.output);  // for ParaView, which reads no H5MD
+  report(loop, sim);
   return exit_code;
 }
 

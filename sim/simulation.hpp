@@ -4,6 +4,7 @@
 // the Verlet list. Output and bookkeeping live elsewhere (run.hpp).
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "drive.hpp"
@@ -50,7 +51,10 @@ class Simulation {
   Box box() const;  // walls at the current step
   double gravity(double t) const;
   const Thermo& thermo() const { return thermo_; }
-  VerletList& verlet() { return verlet_; }
+  // Resuming: the Verlet list of the checkpointed run, from its reference positions.
+  void restore_list(std::vector<double> x, std::vector<double> y, std::vector<double> z) {
+    verlet_.build_from(std::move(x), std::move(y), std::move(z), box());
+  }
   const VerletList& verlet() const { return verlet_; }
 
  private:

@@ -111,44 +111,44 @@ void criterion_json(io::JsonWriter& j, const Criterion& c) {
   j.end_object();
 }
 
-}  // namespace
+void real(io::JsonWriter& j, const char* key, double v) {
+  j.key(key);
+  j.value(v);
+}
 
-std::string classify_json_report(const RunClassifier& run, const std::string& protocol, double start_amplitude,
-                                 const PhaseThresholds& t) {
-  const RunParameters& p = run.parameters();
-  const Evidence e = run.evidence().evidence();
-  const PhaseClassifier& c = run.classifier();
-  const Steadiness& s = run.steadiness();
-  io::JsonWriter j;
-  const auto real = [&](const char* k, double v) {
-    j.key(k);
-    j.value(v);
-  };
-  const auto text = [&](const char* k, const std::string& v) {
-    j.key(k);
-    j.value(std::string_view(v));
-  };
-  j.begin_object();
-  text("file", run.path());
-  text("label", to_string(c.phase()));
-  real("margin", c.margin());
-  j.key("nearest");
-  criterion_json(j, c.nearest());
+void text(io::JsonWriter& j, const char* key, const std::string& v) {
+  j.key(key);
+  j.value(std::string_view(v));
+}
+
+template <class Values>
+void array(io::JsonWriter& j, const char* key, const Values& values) {
+  j.key(key);
+  j.begin_array(true);
+  for (const auto v : values) j.value(v);
+  j.end_array();
+}
+
+void parameters_json(io::JsonWriter& j, const RunParameters& p, const Evidence& e, const std::string& protocol,
+                     double start_amplitude) {
   j.key("parameters");
   j.begin_object();
-  real("A_d", p.amplitude_d);
-  real("phi", p.filling_fraction);
-  real("eps", p.restitution);
-  real("hamaker", p.hamaker);
-  real("g", p.gravity);
+  real(j, "A_d", p.amplitude_d);
+  real(j, "phi", p.filling_fraction);
+  real(j, "eps", p.restitution);
+  real(j, "hamaker", p.hamaker);
+  real(j, "g", p.gravity);
   j.key("seed");
   j.value(p.seed);
-  text("protocol", protocol.empty() ? p.init_mode : protocol);
-  real("start_A_d", start_amplitude);
-  text("vdw_model", p.vdw_model);
+  text(j, "protocol", protocol.empty() ? p.init_mode : protocol);
+  real(j, "start_A_d", start_amplitude);
+  text(j, "vdw_model", p.vdw_model);
   j.key("particles");
   j.value(static_cast<std::int64_t>(e.particles));
   j.end_object();
+}
+
+void steady_json(io::JsonWriter& j, const Steadiness& s) {
   j.key("steady");
   j.begin_object();
   j.key("checked");
@@ -158,89 +158,91 @@ std::string classify_json_report(const RunClassifier& run, const std::string& pr
   j.key("start_step");
   j.value(s.start_step);
   j.end_object();
-  j.key("frame_steps");
-  j.begin_array(true);
-  for (std::int64_t st : run.frame_steps()) j.value(st);
-  j.end_array();
-  j.key("evidence");
-  j.begin_object();
-  real("isolated_fraction", e.isolated_fraction);
-  real("gas_phi", e.gas_phi);
-  real("gas_fraction", e.gas_fraction);
-  real("dense_fraction", e.dense_fraction);
-  real("phi_pmax", e.phi_pmax);
-  real("phi_pmax_all", e.phi_pmax_all);
-  for (const Q6Peak* q : {&e.q6_hcp, &e.q6_fcc}) {
-    j.key(q == &e.q6_hcp ? "q6_hcp" : "q6_fcc");
-    j.begin_object();
-    real("reference", q->reference);
-    real("weight", q->weight);
-    real("sharpness", q->sharpness);
-    j.key("sharp");
-    j.value(q->weight >= t.q6_peak_weight_min && q->sharpness >= t.q6_sharp_min);
-    j.end_object();
-  }
-  real("q6_sharpness", e.q6_sharpness);
-  real("z_gas", e.z_gas);
-  real("z_dense", e.z_dense);
-  real("z_mean", e.z_mean);
-  real("z12_fraction", e.z12_fraction);
-  real("r_gmin", e.shell.r_min);
-  real("g_min", e.shell.g_min);
-  real("gr_second_peak", e.shell.second_peak);
-  real("z_gmin_mean", e.shell.z_mean);
-  real("z_gmin_width", e.shell.z_width);
-  real("z_gmin_dense", e.shell.z_dense);
-  real("z_shell_width", e.z_shell_width);
-  real("crystalline_fraction", e.crystalline_fraction);
-  real("fcc_fraction", e.fcc_fraction);
-  real("hcp_fraction", e.hcp_fraction);
-  real("solid_clusters", e.solid_clusters);
-  real("largest_solid_cluster", e.largest_solid_cluster);
-  real("xi12_clusters", e.xi12_clusters);
-  real("largest_xi12_cluster", e.largest_xi12_cluster);
-  real("largest_aggregate", e.largest_aggregate);
-  real("x_amplitude", e.x_amplitude);
-  j.key("x_mode");
-  j.value(static_cast<std::int64_t>(e.x_mode));
-  real("x_noise", e.x_noise);
-  real("wave_amplitude", e.wave_amplitude);
-  real("two_peak_frames", e.two_peak_frames);
+}
+
+void plug_json(io::JsonWriter& j, const Evidence& e, const PlugMotion& motion) {
   j.key("plug");
   j.begin_object();
   j.key("frames");
   j.value(static_cast<std::int64_t>(e.plug.frames));
-  real("concentration", e.plug.concentration);
+  real(j, "concentration", e.plug.concentration);
   for (const auto& [axis, m] : {std::pair{"x", e.plug.x}, std::pair{"z", e.plug.z}}) {
     j.key(axis);
     j.begin_object();
-    real("amplitude", m.amplitude);
+    real(j, "amplitude", m.amplitude);
     j.key("swings");
     j.value(static_cast<std::int64_t>(m.swings));
     j.key("oscillates");
     j.value(m.oscillates);
     j.end_object();
   }
-  const PlugMotion& motion = run.evidence().plug_motion();
-  j.key("x_centre");
-  j.begin_array(true);
-  for (double v : motion.x_centre()) j.value(v);
-  j.end_array();
-  j.key("z_centre");
-  j.begin_array(true);
-  for (double v : motion.z_centre()) j.value(v);
-  j.end_array();
+  array(j, "x_centre", motion.x_centre());
+  array(j, "z_centre", motion.z_centre());
   j.end_object();
+}
+
+void evidence_json(io::JsonWriter& j, const Evidence& e, const PlugMotion& motion, const PhaseThresholds& t) {
+  j.key("evidence");
+  j.begin_object();
+  real(j, "isolated_fraction", e.isolated_fraction);
+  real(j, "gas_phi", e.gas_phi);
+  real(j, "gas_fraction", e.gas_fraction);
+  real(j, "dense_fraction", e.dense_fraction);
+  real(j, "phi_pmax", e.phi_pmax);
+  real(j, "phi_pmax_all", e.phi_pmax_all);
+  for (const Q6Peak* q : {&e.q6_hcp, &e.q6_fcc}) {
+    j.key(q == &e.q6_hcp ? "q6_hcp" : "q6_fcc");
+    j.begin_object();
+    real(j, "reference", q->reference);
+    real(j, "weight", q->weight);
+    real(j, "sharpness", q->sharpness);
+    j.key("sharp");
+    j.value(q->weight >= t.q6_peak_weight_min && q->sharpness >= t.q6_sharp_min);
+    j.end_object();
+  }
+  const std::pair<const char*, double> values[] = {
+      {"q6_sharpness", e.q6_sharpness},
+      {"z_gas", e.z_gas},
+      {"z_dense", e.z_dense},
+      {"z_mean", e.z_mean},
+      {"z12_fraction", e.z12_fraction},
+      {"r_gmin", e.shell.r_min},
+      {"g_min", e.shell.g_min},
+      {"gr_second_peak", e.shell.second_peak},
+      {"z_gmin_mean", e.shell.z_mean},
+      {"z_gmin_width", e.shell.z_width},
+      {"z_gmin_dense", e.shell.z_dense},
+      {"z_shell_width", e.z_shell_width},
+      {"crystalline_fraction", e.crystalline_fraction},
+      {"fcc_fraction", e.fcc_fraction},
+      {"hcp_fraction", e.hcp_fraction},
+      {"solid_clusters", e.solid_clusters},
+      {"largest_solid_cluster", e.largest_solid_cluster},
+      {"xi12_clusters", e.xi12_clusters},
+      {"largest_xi12_cluster", e.largest_xi12_cluster},
+      {"largest_aggregate", e.largest_aggregate},
+      {"x_amplitude", e.x_amplitude},
+  };
+  for (const auto& [key, v] : values) real(j, key, v);
+  j.key("x_mode");
+  j.value(static_cast<std::int64_t>(e.x_mode));
+  real(j, "x_noise", e.x_noise);
+  real(j, "wave_amplitude", e.wave_amplitude);
+  real(j, "two_peak_frames", e.two_peak_frames);
+  plug_json(j, e, motion);
   j.end_object();
+}
+
+void decisions_json(io::JsonWriter& j, const PhaseClassifier& c) {
   j.key("decisions");
   j.begin_array();
   for (const Decision& d : c.decisions()) {
     j.begin_object();
-    text("question", d.question);
+    text(j, "question", d.question);
     j.key("answer");
     j.value(d.answer());
-    text("combine", d.conjunction ? "all" : "any");
-    real("robustness", d.robustness);
+    text(j, "combine", d.conjunction ? "all" : "any");
+    real(j, "robustness", d.robustness);
     j.key("criteria");
     j.begin_array();
     for (const Criterion& k : d.criteria) criterion_json(j, k);
@@ -248,9 +250,29 @@ std::string classify_json_report(const RunClassifier& run, const std::string& pr
     j.end_object();
   }
   j.end_array();
+}
+
+}  // namespace
+
+std::string classify_json_report(const RunClassifier& run, const std::string& protocol, double start_amplitude,
+                                 const PhaseThresholds& t) {
+  const Evidence e = run.evidence().evidence();
+  const PhaseClassifier& c = run.classifier();
+  io::JsonWriter j;
+  j.begin_object();
+  text(j, "file", run.path());
+  text(j, "label", to_string(c.phase()));
+  real(j, "margin", c.margin());
+  j.key("nearest");
+  criterion_json(j, c.nearest());
+  parameters_json(j, run.parameters(), e, protocol, start_amplitude);
+  steady_json(j, run.steadiness());
+  array(j, "frame_steps", run.frame_steps());
+  evidence_json(j, e, run.evidence().plug_motion(), t);
+  decisions_json(j, c);
   j.key("thresholds");
   j.begin_object();
-  for (const auto& [name, value] : threshold_values(t)) real(name.c_str(), value);
+  for (const auto& [name, value] : threshold_values(t)) real(j, name.c_str(), value);
   j.end_object();
   j.key("warnings");
   j.begin_array();

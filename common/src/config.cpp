@@ -257,8 +257,8 @@ class Checker {
 constexpr double kMaxParticles = 1e8;  // 32-bit neighbour-list offsets
 constexpr double kMaxBox = 1e6;        // d, per edge
 
-void check(const Config& c, const std::string& src, const Origins& origins) {
-  const Checker k(src, origins);
+// Each key within its own range, and the few limits two keys set together.
+void check_ranges(const Config& c, const Checker& k) {
   const double d = c.particles.diameter;
   k.within("particles.diameter", d, 1e-9, 1, "m");
   k.within("particles.density", c.particles.density, 1, 1e5, "kg/m^3");
@@ -309,7 +309,10 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
   if (c.init.mode == InitMode::file)
     k.need(!c.init.from.empty(), k.culprit("init.from", {"init.mode"}),
            "mode \"file\" needs init.from, the H5MD file to start from");
+}
 
+// N or phi: one of them, a count that fits, a filling fraction that packs.
+void check_filling(const Config& c, const Checker& k, const std::string& src) {
   const double vol_d3 = c.box.lx * c.box.ly * c.box.lz;
   const double per_particle = M_PI / 6;
   double phi = 0;
@@ -341,8 +344,11 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
            "filling fraction " + std::to_string(phi) +
                " is beyond what random sequential placement reaches (about 0.38); use init.mode = "
                "\"crystal\" or \"file\"");
+}
 
-  // Derived quantities, each blamed on the key touched last among those that set it.
+// Derived quantities, each blamed on the key touched last among those that set it:
+// the collision time against the step, the well depth.
+Params check_derived(const Config& c, const Checker& k) {
   const Params p = derive(c);
   const auto tc_keys = {"contact.stiffness", "particles.density", "particles.diameter", "contact.restitution"};
   k.need(std::isfinite(p.t_contact) && p.t_contact > 0, k.culprit("contact.restitution", tc_keys),
@@ -366,6 +372,11 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
            k.culprit("vdw.hamaker", {"vdw.h0", "vdw.range", "vdw.shift_c"}),
            "gives a well depth U0 = " + shown(p.U0) + " J and A_s = " + shown(p.A_shift) +
                " J m: both must be finite and positive");
+  return p;
+}
+
+// Speeds and forces against the contact spring, and the drive period against the step.
+void check_stiffness(const Config& c, const Params& p, const Checker& k) {
   // A speed v compresses a contact by about v sqrt(m/k); beyond d/2 spheres
   // pass through each other and through the walls.
   const double softness = std::sqrt(p.m / p.k);
@@ -416,6 +427,13 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
     k.need(f / p.k <= p.d, k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}),
            why);
   }
+}
+
+void check(const Config& c, const std::string& src, const Origins& origins) {
+  const Checker k(src, origins);
+  check_ranges(c, k);
+  check_filling(c, k, src);
+  check_stiffness(c, check_derived(c, k), k);
 }
 
 }  // namespace

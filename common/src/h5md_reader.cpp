@@ -145,7 +145,19 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
   h5::silence_errors();
   open_file();
   if (!h5::exists(file_, "h5md")) warnings_.push_back(path + ": no /h5md group; reading it anyway");
+  read_positions(length_unit);
+  read_velocity();
+  read_box();
+  read_walls();
+  read_parameters();
+  drop_unwritten_last_frame();
+  find_z_origin();
+}
 
+// The frames: the position dataset's shape, its step and time axes (cut to
+// the frames every one of them holds) and the length unit.
+void H5mdReader::read_positions(std::optional<double> length_unit) {
+  const std::string& path = path_;
   const std::string object = "/" + base_ + "/position";
   Id pos = h5::open_group(file_, base_ + "/position", path);
   Id value = open_numeric(pos, "value", path + ": " + object);
@@ -174,10 +186,11 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
   steps_.resize(frames);
   times_.resize(frames);
   read_units(value, length_unit);
-  read_velocity();
-  read_box();
-  read_walls();
+}
 
+// The diameter and the run's configuration, where the file has them.
+void H5mdReader::read_parameters() {
+  const std::string& path = path_;
   if (h5::exists(file_, "parameters/particles")) {
     Id pg = h5::open_group(file_, "parameters/particles", path);
     if (h5::has_attr(pg, "diameter")) {
@@ -193,9 +206,11 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
       warnings_.push_back(std::string(e.what()) + "; run parameters unknown");
     }
   }
-  drop_unwritten_last_frame();
-  // Without walls the box faces bound z; writers differ in where the box
-  // starts, so take [0, Lz] unless the particles sit in [-Lz/2, Lz/2].
+}
+
+// Without walls the box faces bound z; writers differ in where the box
+// starts, so take [0, Lz] unless the particles sit in [-Lz/2, Lz/2].
+void H5mdReader::find_z_origin() {
   if (!has_walls() && !steps_.empty()) {
     std::vector<double> x, y, z;
     read_frame("position", 0, x, y, z);

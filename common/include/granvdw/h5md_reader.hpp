@@ -57,12 +57,16 @@ class H5mdReader {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  // The constructor's steps, in this order.
   void open_file();
+  void read_positions(std::optional<double> length_unit);
   void read_units(hid_t position_value, std::optional<double> length_unit);
   void read_velocity();
   void read_box();
   void read_walls();
+  void read_parameters();
   void drop_unwritten_last_frame();
+  void find_z_origin();
   void read_frame(const std::string& element, std::size_t frame, std::vector<double>& a,
                   std::vector<double>& b, std::vector<double>& c) const;
   // Length factor of a dataset: its own unit, else that of the positions.

@@ -30,55 +30,54 @@ inline double volume_fraction_count(double phi, double volume, double d) {
   return std::round(phi * volume / (std::numbers::pi / 6 * d * d * d));
 }
 
-// Appends n jammed (or, below phi_J, relaxed) random spheres to `f`, which
-// holds none yet in the region. Boundaries of the region act as walls while
-// minimising; particles already in `f` are not moved and not seen.
-inline void add_jammed(Frame& f, Region r, std::size_t n, std::uint64_t seed) {
-  const double d = f.diameter;
-  const bool periodic_x = r.x0 == r.x1;
-  const double xlo = periodic_x ? 0 : r.x0 + 0.5 * d, xhi = periodic_x ? f.box.lx : r.x1 - 0.5 * d;
-  const double zlo = r.z0 + 0.5 * d, zhi = r.z1 - 0.5 * d;
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<double> x(n), y(n), z(n), vx(n, 0), vy(n, 0), vz(n, 0), fx(n), fy(n), fz(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = xlo + (xhi - xlo) * u(rng);
-    y[i] = f.box.ly * u(rng);
-    z[i] = zlo + (zhi - zlo) * u(rng);
-  }
-  NeighborList nl;
-  // Energy: sum over pairs of (1 - r/d)^2 / 2 plus the walls'; forces are
-  // dimensionless, and the FIRE time step carries a factor d so that
-  // positions stay in metres.
+// n soft spheres in a region whose boundaries act as walls. Energy: sum over
+// pairs of (1 - r/d)^2 / 2 plus the walls'; forces are dimensionless, and the
+// FIRE time step carries a factor d so that positions stay in metres.
+struct SoftSpheres {
+  SoftSpheres(const Frame& f, Region r, std::size_t count)
+      : box(f.box),
+        d(f.diameter),
+        n(count),
+        periodic_x(r.x0 == r.x1),
+        xlo(periodic_x ? 0 : r.x0 + 0.5 * d),
+        xhi(periodic_x ? f.box.lx : r.x1 - 0.5 * d),
+        zlo(r.z0 + 0.5 * d),
+        zhi(r.z1 - 0.5 * d),
+        x(n), y(n), z(n), vx(n, 0), vy(n, 0), vz(n, 0), fx(n), fy(n), fz(n) {}
+
   // The pair list has a skin of 0.2 d: it is rebuilt once a particle has
   // moved 0.1 d since the last build.
-  std::vector<double> x0, y0, z0;
-  const auto moved_far = [&] {
+  bool moved_far() const {
     if (x0.empty()) return true;
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
       if (dx * dx + dy * dy + dz * dz > 0.01 * d * d) return true;
     }
     return false;
-  };
-  const auto forces = [&] {
-    if (moved_far()) {
-      for (std::size_t i = 0; i < n; ++i) {
-        x[i] = Box::wrap(x[i], f.box.lx);
-        y[i] = Box::wrap(y[i], f.box.ly);
-      }
-      build_neighbor_list(x, y, z, f.box, 1.2 * d, nl);
-      x0 = x;
-      y0 = y;
-      z0 = z;
+  }
+
+  void update_list() {
+    if (!moved_far()) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = Box::wrap(x[i], box.lx);
+      y[i] = Box::wrap(y[i], box.ly);
     }
+    build_neighbor_list(x, y, z, box, 1.2 * d, nl);
+    x0 = x;
+    y0 = y;
+    z0 = z;
+  }
+
+  // The forces; returns the largest.
+  double forces() {
+    update_list();
     double fmax = 0;
     for (std::size_t i = 0; i < n; ++i) {
       fx[i] = fy[i] = fz[i] = 0;
       for (std::uint32_t j : nl.of(i)) {
         double dx = x[i] - x[j], dy = y[i] - y[j];
         const double dz = z[i] - z[j];
-        f.box.minimum_image(dx, dy);
+        box.minimum_image(dx, dy);
         const double rr = std::sqrt(dx * dx + dy * dy + dz * dz);
         if (rr >= d) continue;
         const double s = (1 - rr / d) / rr;
@@ -93,35 +92,43 @@ inline void add_jammed(Frame& f, Region r, std::size_t n, std::uint64_t seed) {
       fmax = std::max(fmax, std::sqrt(fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i]));
     }
     return fmax;
-  };
-  // FIRE (Bitzek et al. 2006) with its published parameters.
-  double dt = 0.05 * d, alpha = 0.1;
-  int downhill = 0;
-  for (int step = 0; step < 20000; ++step) {
-    if (forces() < 1e-5) break;
-    double power = 0, vv = 0, ff = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      power += fx[i] * vx[i] + fy[i] * vy[i] + fz[i] * vz[i];
-      vv += vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
-      ff += fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i];
+  }
+
+  // FIRE (Bitzek et al. 2006, PRL 97:170201, doi:10.1103/PhysRevLett.97.170201)
+  // with its published parameters, to a largest force of 1e-5.
+  void minimise() {
+    double dt = 0.05 * d, alpha = 0.1;
+    int downhill = 0;
+    for (int step = 0; step < 20000; ++step) {
+      if (forces() < 1e-5) break;
+      double power = 0, vv = 0, ff = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        power += fx[i] * vx[i] + fy[i] * vy[i] + fz[i] * vz[i];
+        vv += vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+        ff += fx[i] * fx[i] + fy[i] * fy[i] + fz[i] * fz[i];
+      }
+      const double mix = ff > 0 ? std::sqrt(vv / ff) : 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        vx[i] = (1 - alpha) * vx[i] + alpha * mix * fx[i];
+        vy[i] = (1 - alpha) * vy[i] + alpha * mix * fy[i];
+        vz[i] = (1 - alpha) * vz[i] + alpha * mix * fz[i];
+      }
+      if (power > 0 && ++downhill > 5) {
+        dt = std::min(dt * 1.1, 0.5 * d);
+        alpha *= 0.99;
+      } else if (power <= 0) {
+        downhill = 0;
+        dt *= 0.5;
+        alpha = 0.1;
+        std::fill(vx.begin(), vx.end(), 0.0);
+        std::fill(vy.begin(), vy.end(), 0.0);
+        std::fill(vz.begin(), vz.end(), 0.0);
+      }
+      move(dt);
     }
-    const double mix = ff > 0 ? std::sqrt(vv / ff) : 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      vx[i] = (1 - alpha) * vx[i] + alpha * mix * fx[i];
-      vy[i] = (1 - alpha) * vy[i] + alpha * mix * fy[i];
-      vz[i] = (1 - alpha) * vz[i] + alpha * mix * fz[i];
-    }
-    if (power > 0 && ++downhill > 5) {
-      dt = std::min(dt * 1.1, 0.5 * d);
-      alpha *= 0.99;
-    } else if (power <= 0) {
-      downhill = 0;
-      dt *= 0.5;
-      alpha = 0.1;
-      std::fill(vx.begin(), vx.end(), 0.0);
-      std::fill(vy.begin(), vy.end(), 0.0);
-      std::fill(vz.begin(), vz.end(), 0.0);
-    }
+  }
+
+  void move(double dt) {
     for (std::size_t i = 0; i < n; ++i) {
       vx[i] += dt * fx[i] / d;
       vy[i] += dt * fy[i] / d;
@@ -131,10 +138,35 @@ inline void add_jammed(Frame& f, Region r, std::size_t n, std::uint64_t seed) {
       z[i] += dt * vz[i];
     }
   }
+
+  Box box;
+  double d;
+  std::size_t n;
+  bool periodic_x;
+  double xlo, xhi, zlo, zhi;
+  std::vector<double> x, y, z, vx, vy, vz, fx, fy, fz;
+  std::vector<double> x0, y0, z0;  // positions at the last list build
+  NeighborList nl;
+};
+
+// Appends n jammed (or, below phi_J, relaxed) random spheres to `f`, which
+// holds none yet in the region. Boundaries of the region act as walls while
+// minimising; particles already in `f` are not moved and not seen.
+inline void add_jammed(Frame& f, Region r, std::size_t n, std::uint64_t seed) {
+  SoftSpheres s(f, r, n);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
   for (std::size_t i = 0; i < n; ++i) {
-    f.x.push_back(Box::wrap(x[i], f.box.lx));
-    f.y.push_back(Box::wrap(y[i], f.box.ly));
-    f.z.push_back(std::clamp(z[i], f.box.zlo + 0.5 * d, f.box.zhi - 0.5 * d));
+    s.x[i] = s.xlo + (s.xhi - s.xlo) * u(rng);
+    s.y[i] = f.box.ly * u(rng);
+    s.z[i] = s.zlo + (s.zhi - s.zlo) * u(rng);
+  }
+  s.minimise();
+  const double d = f.diameter;
+  for (std::size_t i = 0; i < n; ++i) {
+    f.x.push_back(Box::wrap(s.x[i], f.box.lx));
+    f.y.push_back(Box::wrap(s.y[i], f.box.ly));
+    f.z.push_back(std::clamp(s.z[i], f.box.zlo + 0.5 * d, f.box.zhi - 0.5 * d));
   }
 }
 
