@@ -12,6 +12,5 @@ add_library(granvdw_common
 )
 target_include_directories(granvdw_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(granvdw_common PUBLIC GRANVDW_VERSION="${PROJECT_VERSION}")
-target_include_directories(granvdw_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(granvdw_common PUBLIC ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX
-                      PRIVATE tomlplusplus::tomlplusplus)
+# hdf5::hdf5: FindHDF5's imported target (CMake >= 3.19), its headers SYSTEM.
+target_link_libraries(granvdw_common PUBLIC hdf5::hdf5 OpenMP::OpenMP_CXX PRIVATE tomlplusplus::tomlplusplus)

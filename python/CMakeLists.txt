@@ -23,7 +23,7 @@ if(NOT pybind11_FOUND)
 endif()
 
 # The static libraries end up in a shared object.
-set_target_properties(granvdw_common granvdw_analysis granvdw_analyze_cli
+set_target_properties(granvdw_common ${GRANVDW_ANALYSIS_FAMILIES} granvdw_analyze_cli
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(granvdw_python MODULE analysis_bindings.cpp trajectory_bindings.cpp)

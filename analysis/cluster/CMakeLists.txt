@@ -1,1 +1,1 @@
-target_sources(granvdw_analysis PRIVATE solid_clusters.cpp)
+granvdw_family(cluster SOURCES solid_clusters.cpp)

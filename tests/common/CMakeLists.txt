@@ -1,2 +1,2 @@
-granvdw_test(test_config SOURCES config_test.cpp LIBS granvdw_common)
-granvdw_test(test_neighbor_list SOURCES neighbor_list_test.cpp LIBS granvdw_common)
+granvdw_test(config_test SOURCES config_test.cpp LIBS granvdw_common)
+granvdw_test(neighbor_list_test SOURCES neighbor_list_test.cpp LIBS granvdw_common)

@@ -1,1 +1,1 @@
-granvdw_test(solid_clusters_test SOURCES solid_clusters_test.cpp LIBS granvdw_analysis)
+granvdw_test(solid_clusters_test SOURCES solid_clusters_test.cpp LIBS granvdw_cluster granvdw_order)

@@ -1,3 +1,3 @@
-granvdw_test(density_histogram_test SOURCES histogram_test.cpp LIBS granvdw_analysis)
-granvdw_test(density_rdf_test SOURCES rdf_test.cpp LIBS granvdw_analysis)
-granvdw_test(density_profile_test SOURCES profile_test.cpp LIBS granvdw_analysis)
+granvdw_test(density_histogram_test SOURCES histogram_test.cpp LIBS granvdw_density)
+granvdw_test(density_rdf_test SOURCES rdf_test.cpp LIBS granvdw_density)
+granvdw_test(density_profile_test SOURCES profile_test.cpp LIBS granvdw_density)

@@ -1,2 +1,2 @@
-granvdw_test(steinhardt_test SOURCES steinhardt_test.cpp LIBS granvdw_analysis)
-granvdw_test(connection_number_test SOURCES connection_test.cpp LIBS granvdw_analysis)
+granvdw_test(steinhardt_test SOURCES steinhardt_test.cpp LIBS granvdw_order)
+granvdw_test(connection_number_test SOURCES connection_test.cpp LIBS granvdw_order)

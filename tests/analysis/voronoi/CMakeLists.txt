@@ -1,1 +1,1 @@
-granvdw_test(voronoi_test SOURCES voronoi_test.cpp LIBS granvdw_analysis)
+granvdw_test(voronoi_test SOURCES voronoi_test.cpp LIBS granvdw_voronoi)
