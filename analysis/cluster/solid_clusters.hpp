@@ -4,6 +4,9 @@
 // largest cluster) in order of decreasing size; clusters of equal size are
 // ordered by their smallest particle index, so the numbering is a function of
 // the snapshot alone.
+// Reference: P. R. ten Wolde, M. J. Ruiz-Montero and D. Frenkel, J. Chem.
+// Phys. 104, 9932 (1996), doi:10.1063/1.471721 (clusters of solid-like
+// particles); thesis 5.1, fig. 5.3.
 #include <cstddef>
 #include <cstdint>
 #include <span>

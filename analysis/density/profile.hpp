@@ -16,6 +16,11 @@
 // drifts along x between frames would blur the accumulated profile and its
 // modes, but not the per-frame |c_k|.
 //
+//   n(b) = N(b) / V_b,  phi(b) = n(b) (pi/6) d^3,
+//   a_k = |sum_b N(b) e^{-2 pi i k b / nbins}| / sum_b N(b)   (per frame, then averaged),
+// N(b) the centres in bin b. No primary source: the plug of the thesis
+// (chapter 4, fig. 4.1) and its waves, told apart by these profiles.
+//
 // The FFTW plan is made in the constructor, which FFTW does not allow to run
 // concurrently: construct profiles outside parallel regions.
 #include <complex>

@@ -12,6 +12,11 @@
 // r <= H (derived in rdf.cpp). Normalising by that reduced ideal-gas count
 // makes g = 1 for the ideal gas at every r, so the wall deficit does not read
 // as structure. Every frame needs r_max <= H and r_max below half of lx and ly.
+//
+//   g(r) = <pairs at distance in [r, r + dr)> / <the same count for the ideal gas>
+// Reference: M. P. Allen and D. J. Tildesley, Computer Simulation of Liquids,
+// 2nd ed. (Oxford University Press, 2017), doi:10.1093/oso/9780198803195.001.0001,
+// section 2.6; thesis 2.6.1, eq. 2.19.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

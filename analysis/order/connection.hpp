@@ -5,6 +5,9 @@
 // with |q_6| = sqrt(sum_m |q_6m|^2); xi(i) counts the connected bonds of i and
 // i is solid-like when xi(i) >= xi_min (thesis 2.6.4 prints <=, a typo).
 // A bond to a particle whose q_6m all vanish is never connected.
+// References: P. R. ten Wolde, M. J. Ruiz-Montero and D. Frenkel, Phys. Rev.
+// Lett. 75, 2714 (1995), doi:10.1103/PhysRevLett.75.2714, and J. Chem. Phys.
+// 104, 9932 (1996), doi:10.1063/1.471721 (d_6 and the solid-like criterion).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -4,6 +4,17 @@
 // Q_l and W_l hat, over all particles or a subset (the bulk of a crystal, the
 // dense part of a plug).
 //
+//   q_lm(i) = (1 / N_b(i)) sum_{j in nb(i)} Y_lm(r_ij),
+//   q_l(i)  = sqrt(4 pi / (2l + 1) sum_m |q_lm(i)|^2),
+//   w_l(i)  = sum_{m1+m2+m3=0} (l l l; m1 m2 m3) q_lm1 q_lm2 q_lm3 / (sum_m |q_lm|^2)^(3/2)
+//             (w_l hat, with Wigner 3j symbols),
+//   qbar_lm(i) = (q_lm(i) + sum_{j in nb(i)} q_lm(j)) / (N_b(i) + 1), qbar_l from it as q_l,
+//   Q_lm = sum_i N_b(i) q_lm(i) / sum_i N_b(i), Q_l and W_l hat from Q_lm likewise.
+// References: P. J. Steinhardt, D. R. Nelson and M. Ronchetti, Phys. Rev. B
+// 28, 784 (1983), doi:10.1103/PhysRevB.28.784 (q_l, w_l, the global Q_l);
+// W. Lechner and C. Dellago, J. Chem. Phys. 129, 114707 (2008),
+// doi:10.1063/1.2977970 (qbar_l); thesis 2.6.3, table 2.2 (reference values).
+//
 // Conventions: Y_lm with the Condon-Shortley phase, Y_l,-m = (-1)^m conj(Y_lm).
 // A particle without neighbours has q_lm = 0, hence q_l = w_l = 0 (the gas
 // peak at q6 = 0); its qbar_lm = q_lm / (0 + 1) = 0 as well. w_l hat, 0/0

@@ -6,7 +6,8 @@
 // than 20 cycles: batches of n/20 samples). The start of the steady part is
 // the truncation point of the marginal standard error rule (MSER, White
 // 1997), the standard cut of an initial transient: the number of leading
-// batches d <= n/2 that minimises sum_{i>=d} (x_i - mean_d)^2 / (n - d)^2.
+// batches d <= n/2 that minimises sum_{i>=d} (x_i - mean_d)^2 / (n - d)^2
+// (K. P. White, Simulation 69, 323 (1997), doi:10.1177/003754979706900601).
 // MSER alone does not notice a steady drift (a slope that spreads the tail
 // evenly), so the verdict comes from the steady part itself: it is still
 // drifting when the means of its two halves differ by more than three

@@ -2,6 +2,11 @@
 // Local filling fraction phi_loc(i) = (pi/6) d^3 / V_i from the Voronoi cell
 // V_i of each particle in one snapshot (physics.md section 5): periodic in x
 // and y; in z either clipped by the two wall planes or periodic.
+// V_i = {r : |r - r_i| <= |r - r_j| for all j}, the set of points nearer to
+// centre i than to any other (voronoi.cpp: how it is computed exactly).
+// References: G. Voronoi, J. Reine Angew. Math. 134, 198 (1908),
+// doi:10.1515/crll.1908.134.198 (the tessellation); thesis 4.2.1 (phi_loc and
+// its distribution over the steady snapshots).
 #include <cstddef>
 #include <vector>
 
