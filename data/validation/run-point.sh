@@ -3,7 +3,7 @@
 #   data/validation/run-point.sh NAME STEPS [--set key=value]...
 # writes out/validation/NAME.h5 (+ .ckpt, .log) from data/thesis.toml with the overrides,
 # one thread, niced. If out/validation/NAME.h5.ckpt or data/validation/NAME.h5.ckpt exists
-# the run is resumed from it (a later session continues a committed checkpoint).
+# the run is resumed from it (a run on another machine continues a committed checkpoint).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 name=$1; steps=$2; shift 2
@@ -20,7 +20,7 @@ resume=()
 if [[ -f $out.ckpt ]]; then
   resume=(--resume)
 elif [[ -f data/validation/$name.h5.ckpt ]]; then
-  # A committed checkpoint from an earlier session: continue from its state.
+  # A committed checkpoint of an earlier run: continue from its state.
   cp "data/validation/$name.h5.ckpt" "$out.ckpt"
   rm -f "$out"
   resume=(--resume)

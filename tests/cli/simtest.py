@@ -3,8 +3,10 @@ Debian's python3, h5py and numpy). The simulator's path comes in
 GRANVDW_SIM, the source tree in GRANVDW_SOURCE_DIR."""
 import os
 import subprocess
-import tempfile
-import unittest
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from tempdir import TempDirTest  # noqa: E402,F401  (re-exported to the CLI tests)
 
 SIM = os.environ["GRANVDW_SIM"]
 SOURCE = os.environ["GRANVDW_SOURCE_DIR"]
@@ -32,15 +34,3 @@ def sim(args, overrides=(), config=None, check=True, **kw):
     if check and p.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} exited {p.returncode}:\n{p.stderr}")
     return p
-
-
-class TempDirTest(unittest.TestCase):
-    def setUp(self):
-        self._tmp = tempfile.TemporaryDirectory()
-        self.dir = self._tmp.name
-
-    def tearDown(self):
-        self._tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)

@@ -7,12 +7,14 @@ import os
 import shutil
 import stat
 import subprocess
-import tempfile
+import sys
 import unittest
 
 SOURCE = os.environ["GRANVDW_SOURCE_DIR"]
 BUILD = os.environ["GRANVDW_BINARY_DIR"]
 STATUS = os.path.join(SOURCE, "workflow", "profiles", "slurm", "status.py")
+sys.path.insert(0, os.path.join(SOURCE, "tests"))
+from tempdir import TempDirTest  # noqa: E402
 
 
 def script(path, text):
@@ -21,15 +23,11 @@ def script(path, text):
     os.chmod(path, os.stat(path).st_mode | stat.S_IXUSR)
 
 
-class Dir(unittest.TestCase):
+class Dir(TempDirTest):
     def setUp(self):
-        self._tmp = tempfile.TemporaryDirectory()
-        self.dir = self._tmp.name
+        super().setUp()
         self.fake = os.path.join(self.dir, "fake")
         os.mkdir(self.fake)
-
-    def tearDown(self):
-        self._tmp.cleanup()
 
 
 class StatusScript(Dir):
