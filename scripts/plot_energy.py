@@ -35,8 +35,9 @@ def main():
     a = p.parse_args()
 
     with open_trajectory(a.run) as f:
-        s = {n: series(f, n) for n in ("kinetic_energy", "elastic_energy", "vdw_energy", "gravity_energy",
-                                        "total_energy", "wall_work", "dissipated_energy")}
+        names = ("kinetic_energy", "elastic_energy", "vdw_energy", "gravity_energy", "total_energy", "wall_work",
+                 "dissipated_energy")
+        s = {n: series(f, n) for n in names}
         dt = float(f["parameters/run"].attrs["dt"])
     s = common_rows(s)
     if s["kinetic_energy"] is None:

@@ -24,3 +24,9 @@ add_subdirectory(cli)
 add_subdirectory(sweep)
 add_subdirectory(ecosystem)
 add_subdirectory(python)
+
+# flake8 over the tree's Python (.flake8); scripts/lint, which CI runs, adds
+# the C++ checks.
+add_test(NAME lint_python COMMAND ${PROJECT_SOURCE_DIR}/scripts/lint --python
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(lint_python PROPERTIES SKIP_RETURN_CODE 77)

@@ -234,8 +234,10 @@ class IdealPoints {
   static Key code(Key key, int d) {
     return key >> (kParticleBits + d * kCodeBits) & ((Key{1} << kCodeBits) - 1);
   }
+  // Image codes 0, 1, 2, 3, ... are shifts 0, -1, 1, -2, ...: the halving is exact.
   static double shift(Key code) {
-    return code % 2 == 0 ? static_cast<double>(code / 2) : -static_cast<double>((code + 1) / 2);
+    return code % 2 == 0 ? static_cast<double>(code / 2)          // NOLINT(bugprone-integer-division)
+                         : -static_cast<double>((code + 1) / 2);  // NOLINT(bugprone-integer-division)
   }
 
   // The images along d that can fall into [l, h], with the grid cells whose

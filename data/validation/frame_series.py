@@ -12,14 +12,15 @@ long runs; labels come from `granvdw-analyze classify`.
 import argparse
 import os
 
-# Runs of older versions hold an HDF5 lock while they write (newer ones write SWMR).
+# Runs of older versions hold an HDF5 lock while they write (newer ones write SWMR);
+# the default must be set before h5py loads HDF5, hence the imports below it.
 os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
 
-import h5py
-import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.sparse import coo_matrix  # noqa: E402
+from scipy.sparse.csgraph import connected_components  # noqa: E402
+from scipy.spatial import cKDTree  # noqa: E402
 
 
 def frame_row(pos, edges, d, rc=1.01, aggregate_min=10):
@@ -68,8 +69,9 @@ def main():
         for r in rows:
             print(f"{r[0]:>10d} {r[1]:6.3f} {r[2]:8.3f} {r[3]:8.2f} {r[4]:10.1f}")
         if a.csv:
-            np.savetxt(a.csv, np.array(rows), delimiter=",", header="step,gas_fraction,largest_aggregate,z_dense,x_extent_d",
-                       comments="", fmt=["%d", "%.4f", "%.4f", "%.3f", "%.2f"])
+            header = "step,gas_fraction,largest_aggregate,z_dense,x_extent_d"
+            np.savetxt(a.csv, np.array(rows), delimiter=",", header=header, comments="",
+                       fmt=["%d", "%.4f", "%.4f", "%.3f", "%.2f"])
 
 
 if __name__ == "__main__":

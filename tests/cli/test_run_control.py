@@ -132,7 +132,7 @@ class BadConfigs(TempDirTest):
         for name in files:
             path = os.path.join(corpus, name)
             with open(path) as fh:
-                expect = [l.split(":", 1)[1].strip() for l in fh if l.startswith("# expect:")]
+                expect = [line.split(":", 1)[1].strip() for line in fh if line.startswith("# expect:")]
             self.assertTrue(expect, name + " has no '# expect:' line")
             out = self.path(name + ".h5")
             with self.subTest(config=name):

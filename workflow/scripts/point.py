@@ -24,7 +24,7 @@ import sys
 def last_line(path):
     try:
         with open(path, errors="replace") as f:
-            lines = [l.strip() for l in f if l.strip()]
+            lines = [line.strip() for line in f if line.strip()]
         return lines[-1] if lines else ""
     except OSError:
         return ""
