@@ -2,6 +2,7 @@
 // margin (docs/phases.md), as text, JSON, or a one-row phase-diagram CSV.
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <utility>
@@ -116,6 +117,11 @@ void real(io::JsonWriter& j, const char* key, double v) {
   j.value(v);
 }
 
+// Several numbers, in the order given.
+void reals(io::JsonWriter& j, std::initializer_list<std::pair<const char*, double>> values) {
+  for (const auto& [key, v] : values) real(j, key, v);
+}
+
 void text(io::JsonWriter& j, const char* key, const std::string& v) {
   j.key(key);
   j.value(std::string_view(v));
@@ -133,11 +139,11 @@ void parameters_json(io::JsonWriter& j, const RunParameters& p, const Evidence& 
                      double start_amplitude) {
   j.key("parameters");
   j.begin_object();
-  real(j, "A_d", p.amplitude_d);
-  real(j, "phi", p.filling_fraction);
-  real(j, "eps", p.restitution);
-  real(j, "hamaker", p.hamaker);
-  real(j, "g", p.gravity);
+  reals(j, {{"A_d", p.amplitude_d},
+            {"phi", p.filling_fraction},
+            {"eps", p.restitution},
+            {"hamaker", p.hamaker},
+            {"g", p.gravity}});
   j.key("seed");
   j.value(p.seed);
   text(j, "protocol", protocol.empty() ? p.init_mode : protocol);
@@ -184,51 +190,44 @@ void plug_json(io::JsonWriter& j, const Evidence& e, const PlugMotion& motion) {
 void evidence_json(io::JsonWriter& j, const Evidence& e, const PlugMotion& motion, const PhaseThresholds& t) {
   j.key("evidence");
   j.begin_object();
-  real(j, "isolated_fraction", e.isolated_fraction);
-  real(j, "gas_phi", e.gas_phi);
-  real(j, "gas_fraction", e.gas_fraction);
-  real(j, "dense_fraction", e.dense_fraction);
-  real(j, "phi_pmax", e.phi_pmax);
-  real(j, "phi_pmax_all", e.phi_pmax_all);
+  reals(j, {{"isolated_fraction", e.isolated_fraction},
+            {"gas_phi", e.gas_phi},
+            {"gas_fraction", e.gas_fraction},
+            {"dense_fraction", e.dense_fraction},
+            {"phi_pmax", e.phi_pmax},
+            {"phi_pmax_all", e.phi_pmax_all}});
   for (const Q6Peak* q : {&e.q6_hcp, &e.q6_fcc}) {
     j.key(q == &e.q6_hcp ? "q6_hcp" : "q6_fcc");
     j.begin_object();
-    real(j, "reference", q->reference);
-    real(j, "weight", q->weight);
-    real(j, "sharpness", q->sharpness);
+    reals(j, {{"reference", q->reference}, {"weight", q->weight}, {"sharpness", q->sharpness}});
     j.key("sharp");
     j.value(q->weight >= t.q6_peak_weight_min && q->sharpness >= t.q6_sharp_min);
     j.end_object();
   }
-  const std::pair<const char*, double> values[] = {
-      {"q6_sharpness", e.q6_sharpness},
-      {"z_gas", e.z_gas},
-      {"z_dense", e.z_dense},
-      {"z_mean", e.z_mean},
-      {"z12_fraction", e.z12_fraction},
-      {"r_gmin", e.shell.r_min},
-      {"g_min", e.shell.g_min},
-      {"gr_second_peak", e.shell.second_peak},
-      {"z_gmin_mean", e.shell.z_mean},
-      {"z_gmin_width", e.shell.z_width},
-      {"z_gmin_dense", e.shell.z_dense},
-      {"z_shell_width", e.z_shell_width},
-      {"crystalline_fraction", e.crystalline_fraction},
-      {"fcc_fraction", e.fcc_fraction},
-      {"hcp_fraction", e.hcp_fraction},
-      {"solid_clusters", e.solid_clusters},
-      {"largest_solid_cluster", e.largest_solid_cluster},
-      {"xi12_clusters", e.xi12_clusters},
-      {"largest_xi12_cluster", e.largest_xi12_cluster},
-      {"largest_aggregate", e.largest_aggregate},
-      {"x_amplitude", e.x_amplitude},
-  };
-  for (const auto& [key, v] : values) real(j, key, v);
+  reals(j, {{"q6_sharpness", e.q6_sharpness},
+            {"z_gas", e.z_gas},
+            {"z_dense", e.z_dense},
+            {"z_mean", e.z_mean},
+            {"z12_fraction", e.z12_fraction},
+            {"r_gmin", e.shell.r_min},
+            {"g_min", e.shell.g_min},
+            {"gr_second_peak", e.shell.second_peak},
+            {"z_gmin_mean", e.shell.z_mean},
+            {"z_gmin_width", e.shell.z_width},
+            {"z_gmin_dense", e.shell.z_dense},
+            {"z_shell_width", e.z_shell_width},
+            {"crystalline_fraction", e.crystalline_fraction},
+            {"fcc_fraction", e.fcc_fraction},
+            {"hcp_fraction", e.hcp_fraction},
+            {"solid_clusters", e.solid_clusters},
+            {"largest_solid_cluster", e.largest_solid_cluster},
+            {"xi12_clusters", e.xi12_clusters},
+            {"largest_xi12_cluster", e.largest_xi12_cluster},
+            {"largest_aggregate", e.largest_aggregate},
+            {"x_amplitude", e.x_amplitude}});
   j.key("x_mode");
   j.value(static_cast<std::int64_t>(e.x_mode));
-  real(j, "x_noise", e.x_noise);
-  real(j, "wave_amplitude", e.wave_amplitude);
-  real(j, "two_peak_frames", e.two_peak_frames);
+  reals(j, {{"x_noise", e.x_noise}, {"wave_amplitude", e.wave_amplitude}, {"two_peak_frames", e.two_peak_frames}});
   plug_json(j, e, motion);
   j.end_object();
 }
