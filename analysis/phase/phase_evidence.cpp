@@ -10,8 +10,9 @@
 namespace granvdw {
 namespace {
 
-// Integer-valued quantities get one bin per value.
-constexpr double kMaxCount = 24.5;
+// Integer-valued quantities get one bin per value 0..24, over [-0.5, 24.5).
+constexpr std::size_t kCountBins = 25;
+constexpr double kMaxCount = kCountBins - 0.5;
 // The q6 reference values of hcp and fcc (thesis table 2.2).
 constexpr double kHcpQ6 = 0.485, kFccQ6 = 0.575;
 
@@ -63,8 +64,8 @@ PhaseEvidence::PhaseEvidence(const PhaseThresholds& t)
       phi_loc_(0, 1, 100),
       q6_(0, 1, 50),
       q6_dense_(0, 1, 100),
-      z_(-0.5, kMaxCount, static_cast<std::size_t>(kMaxCount + 0.5)),
-      xi_(-0.5, kMaxCount, static_cast<std::size_t>(kMaxCount + 0.5)),
+      z_(-0.5, kMaxCount, kCountBins),
+      xi_(-0.5, kMaxCount, kCountBins),
       shell_(t.rdf_max, t.rdf_min_search) {}
 
 void PhaseEvidence::reset() {

@@ -44,7 +44,8 @@ Frame random_packing(double phi, std::size_t n, double lx, double ly, double zlo
     const int k = sites.at(i);
     f.x.push_back((k % nx + 0.5) * lx / nx);
     f.y.push_back((k / nx % ny + 0.5) * ly / ny);
-    f.z.push_back(z0 + (k / (nx * ny)) * s);
+    const int layer = k / (nx * ny);
+    f.z.push_back(z0 + layer * s);
   }
   const auto overlaps = [&](std::size_t i, double x, double y, double z) {
     if (walls && (z < z0 || z > z1)) return true;
