@@ -148,7 +148,22 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
   if (!h5::exists(file_, "h5md")) warnings_.push_back(path + ": no /h5md group; reading it anyway");
   choose_group();
   base_ = "particles/" + group_;
+  read_positions(length_unit);
+  take_given_walls(walls);
+  read_velocity();
+  read_box();
+  if (given_walls_ && h5::exists(file_, "observables/wall_position/value"))
+    warnings_.push_back(path + ": the walls given (--walls) replace /observables/wall_position");
+  if (!given_walls_) read_walls();
+  read_parameters();
+  drop_unwritten_last_frame();
+  find_z_origin();
+}
 
+// The frames: the position dataset's shape, its step and time axes (cut to
+// the frames every one of them holds) and the length unit.
+void H5mdReader::read_positions(std::optional<double> length_unit) {
+  const std::string& path = path_;
   const std::string object = "/" + base_ + "/position";
   Id pos = h5::open_group(file_, base_ + "/position", path);
   Id value = open_numeric(pos, "value", path + ": " + object);
@@ -177,18 +192,20 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
   steps_.resize(frames);
   times_.resize(frames);
   read_units(value, length_unit);
-  if (walls) {
-    given_walls_ = std::array<double, 2>{(*walls)[0] * length_scale_, (*walls)[1] * length_scale_};
-    if (!((*given_walls_)[1] > (*given_walls_)[0]) || !std::isfinite((*given_walls_)[0]) ||
-        !std::isfinite((*given_walls_)[1]))
-      fail(path, "the walls given (--walls) must be finite with ZLO < ZHI");
-  }
-  read_velocity();
-  read_box();
-  if (given_walls_ && h5::exists(file_, "observables/wall_position/value"))
-    warnings_.push_back(path + ": the walls given (--walls) replace /observables/wall_position");
-  if (!given_walls_) read_walls();
+}
 
+// The wall planes given by the caller (--walls), in the file's length unit.
+void H5mdReader::take_given_walls(std::optional<std::array<double, 2>> walls) {
+  if (!walls) return;
+  given_walls_ = std::array<double, 2>{(*walls)[0] * length_scale_, (*walls)[1] * length_scale_};
+  if (!((*given_walls_)[1] > (*given_walls_)[0]) || !std::isfinite((*given_walls_)[0]) ||
+      !std::isfinite((*given_walls_)[1]))
+    fail(path_, "the walls given (--walls) must be finite with ZLO < ZHI");
+}
+
+// The diameter and the run's configuration, where the file has them.
+void H5mdReader::read_parameters() {
+  const std::string& path = path_;
   if (h5::exists(file_, "parameters/particles")) {
     Id pg = h5::open_group(file_, "parameters/particles", path);
     if (h5::has_attr(pg, "diameter")) {
@@ -204,9 +221,11 @@ H5mdReader::H5mdReader(const std::string& path, const std::string& group, std::o
       warnings_.push_back(std::string(e.what()) + "; run parameters unknown");
     }
   }
-  drop_unwritten_last_frame();
-  // Without walls the box faces bound z; writers differ in where the box
-  // starts, so take [0, Lz] unless the particles sit in [-Lz/2, Lz/2].
+}
+
+// Without walls the box faces bound z; writers differ in where the box
+// starts, so take [0, Lz] unless the particles sit in [-Lz/2, Lz/2].
+void H5mdReader::find_z_origin() {
   if (!has_walls() && !given_walls_ && !steps_.empty()) {
     std::vector<double> x, y, z;
     read_frame("position", 0, x, y, z);
