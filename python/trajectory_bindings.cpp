@@ -125,7 +125,9 @@ py::object classify(const std::string& path, std::size_t last, std::int64_t spac
 
 }  // namespace
 
-void bind_trajectory(py::module_& m) {
+namespace {
+
+void bind_trajectory_class(py::module_& m) {
   py::class_<Trajectory>(m, "Trajectory", R"(A trajectory (H5MD or LAMMPS dump), read as granvdw-analyze reads it.
 
 Made by granvdw.open(path). len() is the number of complete frames;
@@ -177,7 +179,9 @@ float64 positions of frame i in metres, x and y wrapped into the box.)")
         return "<granvdw.Trajectory " + t.input().path() + ": " + std::to_string(t.size()) + " frames of " +
                std::to_string(t.input().reader().n_particles()) + " particles>";
       });
+}
 
+void bind_open(py::module_& m) {
   m.def(
       "open",
       [](const std::string& path, const py::object& diameter, const std::string& group, const py::object& walls,
@@ -199,7 +203,9 @@ walls        --walls: (z_lo, z_hi) in the file's length unit, instead of
 length_unit  --length-unit: a dump's length unit ("m", "um") or LAMMPS
              units style ("si", "micro"); default its ITEM: UNITS.
 Raises granvdw.Error naming the file (and frame and line of a dump).)");
+}
 
+void bind_classify(py::module_& m) {
   m.def("classify", &classify, py::arg("path"), py::kw_only(), py::arg("last") = 20, py::arg("spacing") = 1000000,
         py::arg("min_frames") = 3, py::arg("from_step") = py::none(), py::arg("diameter") = py::none(),
         py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6, py::arg("thresholds_file") = py::none(),
@@ -215,6 +221,14 @@ spacing, min_frames, from_step, diameter, rc, dc, xi_min,
 thresholds_file (--thresholds), thresholds (a dict, --threshold
 name=value each), protocol, start_amplitude, strict, threads.
 Raises granvdw.Error naming the file for unreadable input.)");
+}
+
+}  // namespace
+
+void bind_trajectory(py::module_& m) {
+  bind_trajectory_class(m);
+  bind_open(m);
+  bind_classify(m);
 }
 
 }  // namespace granvdw::python

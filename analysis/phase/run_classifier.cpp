@@ -106,17 +106,7 @@ void RunClassifier::compute(const std::string& path) {
   warnings_ = reader.warnings();
   if (reader.n_frames() == 0) fail(path, "holds no complete frame");
 
-  std::optional<Config> config;
-  if (auto text = reader.config_text(); text && !text->empty()) {
-    try {
-      config = parse_config(*text, path + ": /parameters/config");
-      parameters_ = parameters_of(*config);
-    } catch (const Error& e) {
-      warnings_.push_back(std::string("stored configuration not readable, run parameters unknown: ") + e.what());
-    }
-  } else {
-    warnings_.emplace_back("no /parameters/config: run parameters unknown");
-  }
+  const std::optional<Config> config = read_config(reader);
   std::optional<double> d = options_.diameter;
   if (!d) d = reader.diameter();
   if (!d && config) d = config->particles.diameter;
@@ -124,8 +114,41 @@ void RunClassifier::compute(const std::string& path) {
 
   steadiness_ = test_steadiness(reader, config);
   for (const std::string& s : steadiness_.drifting) warnings_.push_back("not steady: " + s);
+  const std::vector<std::size_t> chosen = pooled_frames(reader);
 
-  // The frames to pool: independent frames at or after the steady start.
+  FrameAnalysis analysis(options_.analysis);
+  evidence_.reset();
+  for (std::size_t i : chosen) {
+    const Frame f = load_frame(reader, i, *d);
+    analysis.compute(f);
+    evidence_.accumulate(f, analysis);
+    frame_steps_.push_back(f.step);
+  }
+  if (evidence_.first_shell().too_small())
+    warnings_.emplace_back("the box is too small for g(r) to its second peak: no Z to the first minimum, no liquid "
+                           "evidence from g(r)");
+  classifier_.compute(evidence_.evidence());
+  for (const std::string& r : classifier_.remarks()) warnings_.push_back(r);
+}
+
+// The run's stored configuration, and its parameters, where readable.
+std::optional<Config> RunClassifier::read_config(const TrajectoryReader& reader) {
+  std::optional<Config> config;
+  if (auto text = reader.config_text(); text && !text->empty()) {
+    try {
+      config = parse_config(*text, path_ + ": /parameters/config");
+      parameters_ = parameters_of(*config);
+    } catch (const Error& e) {
+      warnings_.push_back(std::string("stored configuration not readable, run parameters unknown: ") + e.what());
+    }
+  } else {
+    warnings_.emplace_back("no /parameters/config: run parameters unknown");
+  }
+  return config;
+}
+
+// The frames to pool: independent frames at or after the steady start.
+std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& reader) {
   const std::size_t nf = reader.n_frames();
   const std::int64_t start = options_.from_step ? *options_.from_step
                              : steadiness_.checked ? steadiness_.start_step
@@ -162,20 +185,7 @@ void RunClassifier::compute(const std::string& path) {
   if (!steadiness_.checked && !options_.from_step)
     warnings_.emplace_back("no energy series: steady state not checked; classified from " +
                            std::to_string(chosen.size()) + " frames at the end");
-
-  FrameAnalysis analysis(options_.analysis);
-  evidence_.reset();
-  for (std::size_t i : chosen) {
-    const Frame f = load_frame(reader, i, *d);
-    analysis.compute(f);
-    evidence_.accumulate(f, analysis);
-    frame_steps_.push_back(f.step);
-  }
-  if (evidence_.first_shell().too_small())
-    warnings_.emplace_back("the box is too small for g(r) to its second peak: no Z to the first minimum, no liquid "
-                           "evidence from g(r)");
-  classifier_.compute(evidence_.evidence());
-  for (const std::string& r : classifier_.remarks()) warnings_.push_back(r);
+  return chosen;
 }
 
 }  // namespace granvdw

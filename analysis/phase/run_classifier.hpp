@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "granvdw/config.hpp"
+#include "granvdw/trajectory_reader.hpp"
 #include "phase/phase_classifier.hpp"
 #include "phase/phase_evidence.hpp"
 #include "phase/phase_thresholds.hpp"
@@ -77,6 +79,10 @@ class RunClassifier {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  // The steps of compute(), in this order.
+  std::optional<Config> read_config(const TrajectoryReader& reader);
+  std::vector<std::size_t> pooled_frames(const TrajectoryReader& reader);
+
   ClassifyOptions options_;
   std::string path_;
   RunParameters parameters_;

@@ -185,120 +185,148 @@ LammpsDumpReader::Columns LammpsDumpReader::parse_columns(const std::string& lin
   return c;
 }
 
-void LammpsDumpReader::index(const ReaderOptions& options) {
-  Lines in(file_, path_);
+struct LammpsDumpReader::Cursor {
+  Lines in;
+  const std::string& path;
   std::string line;
-  std::optional<std::string> style;
-  double time = 0;
-  std::int64_t step = 0;
   std::string frame_at;  // "timestep S" of the frame being read
-  const auto at = [&] { return path_ + ": " + frame_at + (frame_at.empty() ? "" : ", ") + "line " + std::to_string(in.number()); };
-  const auto need = [&](const std::string& what) {
+
+  std::string at() const {
+    return path + ": " + frame_at + (frame_at.empty() ? "" : ", ") + "line " + std::to_string(in.number());
+  }
+  void need(const std::string& what) {
     if (!in.next(line))
       throw Truncated{"the file ends (line " + std::to_string(in.number()) + ") where " + what + " should follow" +
                       (in.cut() ? " (the gzip stream is cut short)" : "")};
-  };
-  const auto item = [&](const std::string& name) {
+  }
+  void item(const std::string& name) {
     need("ITEM: " + name);
-    if (line.rfind("ITEM: " + name, 0) != 0)
-      fail(at(), "expected 'ITEM: " + name + "', found '" + shown(line) + "'");
-  };
-  bool warned_shrink = false;
+    if (line.rfind("ITEM: " + name, 0) != 0) fail(at(), "expected 'ITEM: " + name + "', found '" + shown(line) + "'");
+  }
+};
+
+void LammpsDumpReader::index(const ReaderOptions& options) {
+  Cursor c{Lines(file_, path_), path_, {}, {}};
+  std::optional<std::string> style;
+  double time = 0;
   try {
-    while (in.next(line)) {
-      if (trim(line).empty()) continue;
-      if (line.rfind("ITEM:", 0) != 0)
-        fail(at(), "expected an ITEM: line, found '" + shown(line) + "'");
-      const std::string_view name = trim(std::string_view(line).substr(5));
-      if (name == "UNITS") {
-        need("the units style");
-        style = std::string(trim(line));
-        continue;
-      }
-      if (name == "TIME") {
-        need("the time");
-        if (!number(trim(line), time)) fail(at(), "the time '" + shown(line) + "' is not a number");
-        continue;
-      }
-      if (name != "TIMESTEP")
-        fail(at(), "unexpected '" + shown(line) + "': a LAMMPS particle dump (dump atom or dump custom) has ITEM: "
-                   "TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS and ATOMS");
-      need("the timestep");
-      if (!number(trim(line), step)) fail(at(), "the timestep '" + shown(line) + "' is not an integer");
-      frame_at = "timestep " + std::to_string(step);
+    while (c.in.next(c.line)) {
+      if (trim(c.line).empty()) continue;
       FrameIndex f;
-      f.step = step;
-      f.time = time;
-      item("NUMBER OF ATOMS");
-      need("the number of atoms");
+      if (!read_frame_header(c, time, style, f)) continue;
+      c.item("NUMBER OF ATOMS");
+      c.need("the number of atoms");
       std::size_t n = 0;
-      if (!number(trim(line), n) || n == 0) fail(at(), "the number of atoms '" + shown(line) + "' is not a positive integer");
+      if (!number(trim(c.line), n) || n == 0)
+        fail(c.at(), "the number of atoms '" + shown(c.line) + "' is not a positive integer");
       if (frames_.empty()) n_ = n;
       else if (n != n_)
-        fail(at(), "the number of atoms changes from " + std::to_string(n_) + " (first frame) to " + std::to_string(n) +
-                       ": every frame must hold the same particles");
-      item("BOX BOUNDS");
-      const auto flags = fields(std::string_view(line).substr(std::string_view("ITEM: BOX BOUNDS").size()));
-      const bool triclinic = flags.size() >= 3 && flags[0] == "xy";
-      const std::size_t first_flag = triclinic ? 3 : 0;
-      std::string bound[3] = {"pp", "pp", "ff"};
-      if (flags.size() == first_flag + 3) {
-        for (int a = 0; a < 3; ++a) bound[a] = std::string(flags[first_flag + static_cast<std::size_t>(a)]);
-      } else if (flags.size() == first_flag) {
-        if (frames_.empty()) warnings_.push_back(at() + ": BOX BOUNDS without boundary flags; taken as pp pp ff");
-      } else {
-        fail(at(), "cannot read the boundary flags of '" + shown(line) + "'");
-      }
-      for (int a = 0; a < 2; ++a)
-        if (bound[a] != "pp")
-          fail(at(), std::string("the box is not periodic in ") + "xy"[a] + " (boundary " + bound[0] + " " + bound[1] +
-                         " " + bound[2] + "): the slab analysis needs x and y periodic and walls in z");
-      if (bound[2] == "pp" && !walls_)
-        fail(at(), "the box is periodic in z (boundary " + bound[0] + " " + bound[1] +
-                       " pp): the slab analysis needs walls bounding z; give their planes with --walls ZLO,ZHI");
-      if (bound[2].find_first_of("sm") != std::string::npos && !walls_ && !warned_shrink) {
-        warned_shrink = true;
-        warnings_.push_back(at() + ": z is shrink-wrapped (boundary " + bound[2] +
-                            "): the walls are taken at the box bounds LAMMPS wrote, which follow the particles; "
-                            "give the wall planes with --walls ZLO,ZHI");
-      }
-      for (int a = 0; a < 3; ++a) {
-        need(std::string("the box bounds in ") + "xyz"[a]);
-        const auto v = fields(line);
-        if (v.size() != (triclinic ? 3U : 2U) || !number(v[0], f.lo[a]) || !number(v[1], f.hi[a]))
-          fail(at(), std::string("box bounds in ") + "xyz"[a] + " '" + shown(line) + "' are not " +
-                         (triclinic ? "three" : "two") + " numbers");
-        double tilt = 0;
-        if (triclinic && (!number(v[2], tilt) || tilt != 0))
-          fail(at(), "the box is triclinic (tilt " + std::string(v[2]) + "): only orthogonal boxes are analysed");
-        if (!(f.hi[a] > f.lo[a]) || !std::isfinite(f.lo[a]) || !std::isfinite(f.hi[a]))
-          fail(at(), std::string("box bounds in ") + "xyz"[a] + " '" + shown(line) + "' are not increasing and finite");
-      }
-      item("ATOMS");
-      if (frames_.empty()) columns_ = parse_columns(line, at());
-      else if (line != columns_.header)
-        fail(at(), "the ATOMS line '" + shown(line) + "' differs from the first frame's '" + shown(columns_.header) + "'");
-      f.offset = in.tell();
-      f.line = in.number();
-      for (std::size_t i = 0; i < n; ++i) {
-        need("atom " + std::to_string(i + 1) + " of " + std::to_string(n));
-        if (line.rfind("ITEM:", 0) == 0)
-          fail(at(), "the frame holds " + std::to_string(i) + " atom lines, not the " + std::to_string(n) +
-                         " its NUMBER OF ATOMS says (next item found: '" + shown(line) + "')");
-        // A dump being written ends inside a line.
-        if (in.unterminated())
-          throw Truncated{"the file ends inside line " + std::to_string(in.number()) + " (atom " +
-                          std::to_string(i + 1) + " of " + std::to_string(n) + ", no newline)" +
-                          (in.cut() ? " (the gzip stream is cut short)" : "")};
-      }
+        fail(c.at(), "the number of atoms changes from " + std::to_string(n_) + " (first frame) to " +
+                         std::to_string(n) + ": every frame must hold the same particles");
+      read_box_bounds(c, f);
+      c.item("ATOMS");
+      if (frames_.empty()) columns_ = parse_columns(c.line, c.at());
+      else if (c.line != columns_.header)
+        fail(c.at(), "the ATOMS line '" + shown(c.line) + "' differs from the first frame's '" +
+                         shown(columns_.header) + "'");
+      f.offset = c.in.tell();
+      f.line = c.in.number();
+      skip_atoms(c, n);
       frames_.push_back(f);
-      frame_at.clear();
+      c.frame_at.clear();
       time = 0;
     }
   } catch (const Truncated& t) {
-    if (frames_.empty()) fail(path_ + (frame_at.empty() ? "" : ": " + frame_at), t.what + ": no complete frame");
-    warnings_.push_back(path_ + ": " + frame_at + ": " + t.what + " (a running or killed run?); that last frame skipped");
+    if (frames_.empty()) fail(path_ + (c.frame_at.empty() ? "" : ": " + c.frame_at), t.what + ": no complete frame");
+    warnings_.push_back(path_ + ": " + c.frame_at + ": " + t.what + " (a running or killed run?); that last frame skipped");
   }
+  finish_index(options, style);
+}
+
+// An ITEM line before a frame's NUMBER OF ATOMS: UNITS and TIME are noted
+// (false), TIMESTEP starts frame f (true); anything else is refused.
+bool LammpsDumpReader::read_frame_header(Cursor& c, double& time, std::optional<std::string>& style, FrameIndex& f) {
+  if (c.line.rfind("ITEM:", 0) != 0) fail(c.at(), "expected an ITEM: line, found '" + shown(c.line) + "'");
+  const std::string_view name = trim(std::string_view(c.line).substr(5));
+  if (name == "UNITS") {
+    c.need("the units style");
+    style = std::string(trim(c.line));
+    return false;
+  }
+  if (name == "TIME") {
+    c.need("the time");
+    if (!number(trim(c.line), time)) fail(c.at(), "the time '" + shown(c.line) + "' is not a number");
+    return false;
+  }
+  if (name != "TIMESTEP")
+    fail(c.at(), "unexpected '" + shown(c.line) + "': a LAMMPS particle dump (dump atom or dump custom) has ITEM: "
+                 "TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS and ATOMS");
+  c.need("the timestep");
+  if (!number(trim(c.line), f.step)) fail(c.at(), "the timestep '" + shown(c.line) + "' is not an integer");
+  c.frame_at = "timestep " + std::to_string(f.step);
+  f.time = time;
+  return true;
+}
+
+// ITEM: BOX BOUNDS with its boundary flags (x, y periodic; walls in z) and
+// the three bounds lines; a triclinic box only with zero tilts.
+void LammpsDumpReader::read_box_bounds(Cursor& c, FrameIndex& f) {
+  c.item("BOX BOUNDS");
+  const auto flags = fields(std::string_view(c.line).substr(std::string_view("ITEM: BOX BOUNDS").size()));
+  const bool triclinic = flags.size() >= 3 && flags[0] == "xy";
+  const std::size_t first_flag = triclinic ? 3 : 0;
+  std::string bound[3] = {"pp", "pp", "ff"};
+  if (flags.size() == first_flag + 3) {
+    for (int a = 0; a < 3; ++a) bound[a] = std::string(flags[first_flag + static_cast<std::size_t>(a)]);
+  } else if (flags.size() == first_flag) {
+    if (frames_.empty()) warnings_.push_back(c.at() + ": BOX BOUNDS without boundary flags; taken as pp pp ff");
+  } else {
+    fail(c.at(), "cannot read the boundary flags of '" + shown(c.line) + "'");
+  }
+  const std::string all = bound[0] + " " + bound[1] + " " + bound[2];
+  for (int a = 0; a < 2; ++a)
+    if (bound[a] != "pp")
+      fail(c.at(), std::string("the box is not periodic in ") + "xy"[a] + " (boundary " + all +
+                       "): the slab analysis needs x and y periodic and walls in z");
+  if (bound[2] == "pp" && !walls_)
+    fail(c.at(), "the box is periodic in z (boundary " + all +
+                     "): the slab analysis needs walls bounding z; give their planes with --walls ZLO,ZHI");
+  if (bound[2].find_first_of("sm") != std::string::npos && !walls_ && !warned_shrink_) {
+    warned_shrink_ = true;
+    warnings_.push_back(c.at() + ": z is shrink-wrapped (boundary " + bound[2] +
+                        "): the walls are taken at the box bounds LAMMPS wrote, which follow the particles; "
+                        "give the wall planes with --walls ZLO,ZHI");
+  }
+  for (int a = 0; a < 3; ++a) {
+    c.need(std::string("the box bounds in ") + "xyz"[a]);
+    const auto v = fields(c.line);
+    if (v.size() != (triclinic ? 3U : 2U) || !number(v[0], f.lo[a]) || !number(v[1], f.hi[a]))
+      fail(c.at(), std::string("box bounds in ") + "xyz"[a] + " '" + shown(c.line) + "' are not " +
+                       (triclinic ? "three" : "two") + " numbers");
+    double tilt = 0;
+    if (triclinic && (!number(v[2], tilt) || tilt != 0))
+      fail(c.at(), "the box is triclinic (tilt " + std::string(v[2]) + "): only orthogonal boxes are analysed");
+    if (!(f.hi[a] > f.lo[a]) || !std::isfinite(f.lo[a]) || !std::isfinite(f.hi[a]))
+      fail(c.at(), std::string("box bounds in ") + "xyz"[a] + " '" + shown(c.line) + "' are not increasing and finite");
+  }
+}
+
+// The n atom lines of a frame, only counted here (read_rows parses them).
+void LammpsDumpReader::skip_atoms(Cursor& c, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    c.need("atom " + std::to_string(i + 1) + " of " + std::to_string(n));
+    if (c.line.rfind("ITEM:", 0) == 0)
+      fail(c.at(), "the frame holds " + std::to_string(i) + " atom lines, not the " + std::to_string(n) +
+                       " its NUMBER OF ATOMS says (next item found: '" + shown(c.line) + "')");
+    // A dump being written ends inside a line.
+    if (c.in.unterminated())
+      throw Truncated{"the file ends inside line " + std::to_string(c.in.number()) + " (atom " +
+                      std::to_string(i + 1) + " of " + std::to_string(n) + ", no newline)" +
+                      (c.in.cut() ? " (the gzip stream is cut short)" : "")};
+  }
+}
+
+void LammpsDumpReader::finish_index(const ReaderOptions& options, const std::optional<std::string>& style) {
   if (frames_.empty()) fail(path_, "holds no frame (no ITEM: TIMESTEP)");
   for (std::size_t k = 1; k < frames_.size(); ++k)
     if (frames_[k].step < frames_[k - 1].step)

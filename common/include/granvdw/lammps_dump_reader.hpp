@@ -70,7 +70,14 @@ class LammpsDumpReader final : public TrajectoryReader {
     std::string header;   // the ATOMS line, to check later frames against
   };
 
+  struct Cursor;  // the line being read and where it is, for messages
+  // index(): the frames' headers and where their atom lines start, then
+  // finish_index() with the ids, the size column and the units.
   void index(const ReaderOptions& options);
+  bool read_frame_header(Cursor& c, double& time, std::optional<std::string>& style, FrameIndex& f);
+  void read_box_bounds(Cursor& c, FrameIndex& f);
+  void skip_atoms(Cursor& c, std::size_t n);
+  void finish_index(const ReaderOptions& options, const std::optional<std::string>& style);
   void settle_units(const ReaderOptions& options, const std::optional<std::string>& style);
   Columns parse_columns(const std::string& line, const std::string& where) const;
   // Frame `k`'s rows sorted by id: columns `wanted` (dump units) into out[c];
@@ -93,6 +100,7 @@ class LammpsDumpReader final : public TrajectoryReader {
   double size_raw_ = NAN;  // the radius or diameter column's value, as written
   std::optional<double> diameter_;
   std::vector<std::string> warnings_;
+  bool warned_shrink_ = false;
 };
 
 }  // namespace granvdw
