@@ -125,8 +125,9 @@ void RunClassifier::compute(const std::string& path) {
     frame_steps_.push_back(f.step);
   }
   if (evidence_.first_shell().too_small())
-    warnings_.emplace_back("the box is too small for g(r) to its second peak: no Z to the first minimum, no liquid "
-                           "evidence from g(r)");
+    warnings_.emplace_back(
+        "the box is too small for g(r) to its second peak: no Z to the first minimum, no liquid "
+        "evidence from g(r)");
   classifier_.compute(evidence_.evidence());
   for (const std::string& r : classifier_.remarks()) warnings_.push_back(r);
 }

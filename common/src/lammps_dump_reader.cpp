@@ -225,10 +225,11 @@ void LammpsDumpReader::index(const ReaderOptions& options) {
                          std::to_string(n) + ": every frame must hold the same particles");
       read_box_bounds(c, f);
       c.item("ATOMS");
-      if (frames_.empty()) columns_ = parse_columns(c.line, c.at());
+      if (frames_.empty())
+        columns_ = parse_columns(c.line, c.at());
       else if (c.line != columns_.header)
-        fail(c.at(), "the ATOMS line '" + shown(c.line) + "' differs from the first frame's '" +
-                         shown(columns_.header) + "'");
+        fail(c.at(),
+             "the ATOMS line '" + shown(c.line) + "' differs from the first frame's '" + shown(columns_.header) + "'");
       f.offset = c.in.tell();
       f.line = c.in.number();
       skip_atoms(c, n);
@@ -238,7 +239,8 @@ void LammpsDumpReader::index(const ReaderOptions& options) {
     }
   } catch (const Truncated& t) {
     if (frames_.empty()) fail(path_ + (c.frame_at.empty() ? "" : ": " + c.frame_at), t.what + ": no complete frame");
-    warnings_.push_back(path_ + ": " + c.frame_at + ": " + t.what + " (a running or killed run?); that last frame skipped");
+    warnings_.push_back(path_ + ": " + c.frame_at + ": " + t.what +
+                        " (a running or killed run?); that last frame skipped");
   }
   finish_index(options, style);
 }
@@ -259,8 +261,9 @@ bool LammpsDumpReader::read_frame_header(Cursor& c, double& time, std::optional<
     return false;
   }
   if (name != "TIMESTEP")
-    fail(c.at(), "unexpected '" + shown(c.line) + "': a LAMMPS particle dump (dump atom or dump custom) has ITEM: "
-                 "TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS and ATOMS");
+    fail(c.at(), "unexpected '" + shown(c.line) +
+                     "': a LAMMPS particle dump (dump atom or dump custom) has ITEM: "
+                     "TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS and ATOMS");
   c.need("the timestep");
   if (!number(trim(c.line), f.step)) fail(c.at(), "the timestep '" + shown(c.line) + "' is not an integer");
   c.frame_at = "timestep " + std::to_string(f.step);
@@ -320,8 +323,8 @@ void LammpsDumpReader::skip_atoms(Cursor& c, std::size_t n) {
                        " its NUMBER OF ATOMS says (next item found: '" + shown(c.line) + "')");
     // A dump being written ends inside a line.
     if (c.in.unterminated())
-      throw Truncated{"the file ends inside line " + std::to_string(c.in.number()) + " (atom " +
-                      std::to_string(i + 1) + " of " + std::to_string(n) + ", no newline)" +
+      throw Truncated{"the file ends inside line " + std::to_string(c.in.number()) + " (atom " + std::to_string(i + 1) +
+                      " of " + std::to_string(n) + ", no newline)" +
                       (c.in.cut() ? " (the gzip stream is cut short)" : "")};
   }
 }
