@@ -28,7 +28,7 @@ SET_CASES = [
     (["contact.stiffness=1e6"], "--set contact.stiffness=1e6: contact.stiffness: gives a collision time t_c"),
     (["contact.stiffness=1e6", "run.dt=1e-6"], "--set run.dt=1e-6: run.dt: dt = 1e-06 s gives only 0.1 steps"),
     (["vdw.h0=1e-4"], "--set vdw.h0=1e-4: vdw.h0: 0.0001 m must be below the vdW range vdw.range = 1.75e-05 m"),
-    (["vdw.range=1e-10"], "--set vdw.range=1e-10: vdw.range: 1e-10 m must exceed vdw.h0 = 1e-10 m"),
+    (["vdw.range=1e-10"], "--set vdw.range=1e-10: vdw.range: 1e-10 m must exceed vdw.h0 = 2e-10 m"),
     (["system.filling_fraction=1e-9"], "system.filling_fraction: gives N = 0 particles in the 12 x 10 x 10 d box"),
     (["box.lx=1e9"], "--set box.lx=1e9: box.lx: must be at most 1e+06 d"),
     (["box.lx=1e6", "box.ly=1e6", "system.n_particles=10"], "GiB of memory is available"),

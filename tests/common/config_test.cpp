@@ -27,7 +27,7 @@ TEST(Config, ThesisFileGivesThesisSystem) {
   EXPECT_NEAR(p.contact.mu_pair, 1.340e-6, 0.001e-6);
   EXPECT_NEAR(p.contact.t_contact, 1.257e-4, 0.001e-4);
   EXPECT_NEAR(p.contact.eps_wall, 0.928, 0.0005);
-  EXPECT_NEAR(p.vdw.U0, 4.67e-15, 0.005e-15);
+  EXPECT_NEAR(p.vdw.U0, 2.333e-15, 0.0005e-15);  // h0 = 0.2 nm
   EXPECT_EQ(c.vdw.model, VdwModel::shifted);
 }
 

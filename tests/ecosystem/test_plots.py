@@ -44,7 +44,7 @@ class Plots(unittest.TestCase):
         cls._dir = tempfile.TemporaryDirectory()
         d = cls._dir.name
         cls.traj = os.path.join(d, "run.h5")
-        sim(["-o", cls.traj], ["drive.amplitude=0.46", "vdw.hamaker=4e-19"])
+        sim(["-o", cls.traj], ["drive.amplitude=0.46", "vdw.hamaker=4e-19", "vdw.h0=1e-10"])
         cls.obs = os.path.join(d, "obs.h5")
         analyze(["observables", cls.traj, "--frames=:", "-o", cls.obs, "-q", "--rdf-max", "4"])
         cls.csv = os.path.join(d, "p.csv")

@@ -10,7 +10,9 @@ namespace granvdw {
 namespace {
 
 TEST(Vdw, WellDepthAndShiftedConstantMatchPhysicsMd) {
-  const Params p = derive(test::isolated(0.9, VdwModel::shifted));
+  Config c = test::isolated(0.9, VdwModel::shifted);
+  c.vdw.h0 = 1e-10;  // physics.md 2.2's reference value
+  const Params p = derive(c);
   EXPECT_NEAR(p.vdw.U0, 4.67e-15, 0.01e-15);
   const Vdw v(p.vdw, p.particles.d);
   // The shifted force integrates to U0 over [0, d/4] and stays constant in

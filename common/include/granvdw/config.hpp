@@ -27,7 +27,7 @@ struct Config {
     VdwModel model = VdwModel::shifted;
     double hamaker = 8.0e-20;      // J
     std::optional<double> range;   // m, surface gap of the cut-off; default d/4
-    double h0 = 1e-10;             // m, inner cut-off (sets the well depth U0)
+    double h0 = 2e-10;             // m, inner cut-off (sets U0): calibrated, docs/validation.md
     double shift_c = 100;          // shape of the shifted force, range d/c
   } vdw;
   struct {

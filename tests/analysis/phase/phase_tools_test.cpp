@@ -83,7 +83,8 @@ TEST(EnergyScale, MatchesThesisEquation36) {
   // r_e = C0 A^2 R^3 / phi, C0 = 4e-10 pi rho omega^2 / (3 L (1 - eps^2) H)
   // (thesis eq. 3.6-3.7, with its U_vdw = 1e10 H R / 6; our U0 is smaller by
   // H/6, a relative 3e-6).
-  const Config c;
+  Config c;
+  c.vdw.h0 = 1e-10;  // the thesis's h_cut in eq. 3.5
   const Params p = derive(c);
   const double rho = c.particles.density, R = p.particles.d / 2, eps = p.contact.eps_pair;
   const double w = p.drive.omega;
