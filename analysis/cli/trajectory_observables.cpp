@@ -14,9 +14,8 @@ namespace {
 // The dense mode of the phi_loc distribution: the phase classifier's
 // definition (phase/phase_thresholds.hpp), so that both commands count the same part.
 constexpr double kDense = PhaseThresholds{}.phi_dense;
-// Z and xi histograms: one bin per integer 0..24; more would need
+// Z and xi histograms: kCountBins (phase_thresholds.hpp); more would need
 // overlaps no soft contact of this model reaches (counted as overflow).
-constexpr std::size_t kCountBins = 25;
 
 double clipped_rdf_max(const ObservableSettings& s, const Frame& f) {
   // RadialDistribution needs r_max <= (zhi - zlo) - d and r_max < lx / 2, ly / 2.

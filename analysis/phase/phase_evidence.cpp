@@ -10,8 +10,6 @@
 namespace granvdw {
 namespace {
 
-// Integer-valued quantities get one bin per value 0..24, over [-0.5, 24.5).
-constexpr std::size_t kCountBins = 25;
 constexpr double kMaxCount = kCountBins - 0.5;
 // The q6 reference values of hcp and fcc (thesis table 2.2).
 constexpr double kHcpQ6 = 0.485, kFccQ6 = 0.575;

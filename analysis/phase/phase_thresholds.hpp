@@ -4,6 +4,7 @@
 // it comes from). The first group fixes what the evidence counts, the second
 // where the decisions fall. A TOML file of `name = value` lines (all
 // optional) or `name=value` flags override them.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,10 @@ struct PhaseThresholds {
   double wave_frames_min = 0.5;       // ...and two or more z peaks in at least this fraction of frames
   int swings_min = 2;                 // the plug oscillates: at least this many swings
 };
+
+// Integer-valued quantities (Z, xi) get one histogram bin per value 0..24,
+// over [-0.5, 24.5), in every command.
+inline constexpr std::size_t kCountBins = 25;
 
 // The dense part of a frame (physics.md 5), the one definition every command uses.
 inline bool in_dense_part(double phi_loc, double phi_dense = PhaseThresholds{}.phi_dense) {
