@@ -18,8 +18,7 @@ import os
 import subprocess
 import sys
 
-os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
-import h5py  # noqa: E402
+import h5py
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HEADER = ("| run | box (d) | A/d | h0 (nm) | start | steps | label (margin) | gas | phi_pmax dense / all "

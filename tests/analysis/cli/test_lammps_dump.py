@@ -251,12 +251,15 @@ def gzip_cut(path):
         f.write(data[: len(data) // 2])
 
 
-def polydisperse(lines):
-    i = atoms_line(lines, 1) + 5
+def set_field(lines, i, k, value):
     fields = lines[i].split()
-    fields[2] = "4e-05"
+    fields[k] = value
     lines[i] = " ".join(fields)
     return lines
+
+
+def polydisperse(lines):
+    return set_field(lines, atoms_line(lines, 1) + 5, 2, "4e-05")
 
 
 def changing_n(lines):
@@ -267,11 +270,7 @@ def changing_n(lines):
 
 
 def other_ids(lines):
-    i = atoms_line(lines, 2) + 1
-    fields = lines[i].split()
-    fields[1] = "99"
-    lines[i] = " ".join(fields)
-    return lines
+    return set_field(lines, atoms_line(lines, 2) + 1, 1, "99")
 
 
 def duplicate_id(lines):
