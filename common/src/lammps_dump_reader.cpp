@@ -115,14 +115,10 @@ struct Truncated {
 
 LammpsDumpReader::LammpsDumpReader(const std::string& path, const ReaderOptions& options)
     : path_(path), walls_(options.walls) {
-  file_ = gzopen(path.c_str(), "rb");
+  file_.reset(gzopen(path.c_str(), "rb"));
   if (!file_) fail(path, "cannot open");
-  gzbuffer(file_, 1 << 18);
+  gzbuffer(file_.get(), 1 << 18);
   index(options);
-}
-
-LammpsDumpReader::~LammpsDumpReader() {
-  if (file_) gzclose(file_);
 }
 
 std::string LammpsDumpReader::where(std::size_t frame) const {
@@ -206,7 +202,7 @@ struct LammpsDumpReader::Cursor {
 };
 
 void LammpsDumpReader::index(const ReaderOptions& options) {
-  Cursor c{Lines(file_, path_), path_, {}, {}};
+  Cursor c{Lines(file_.get(), path_), path_, {}, {}};
   std::optional<std::string> style;
   double time = 0;
   try {
@@ -383,7 +379,7 @@ void LammpsDumpReader::read_rows(std::size_t k, const std::vector<int>& wanted, 
                                  double* size_value, std::vector<std::int64_t>* ids_out) const {
   const std::lock_guard lock(mutex_);
   const FrameIndex& f = frames_.at(k);
-  Lines in(file_, path_);
+  Lines in(file_.get(), path_);
   in.seek(f.offset, f.line);
   std::vector<std::int64_t> id(n_);
   std::vector<std::vector<double>> value(wanted.size(), std::vector<double>(n_));

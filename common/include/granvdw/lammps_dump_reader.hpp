@@ -20,9 +20,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "granvdw/trajectory_reader.hpp"
@@ -32,9 +34,6 @@ namespace granvdw {
 class LammpsDumpReader final : public TrajectoryReader {
  public:
   LammpsDumpReader(const std::string& path, const ReaderOptions& options);
-  ~LammpsDumpReader() override;
-  LammpsDumpReader(const LammpsDumpReader&) = delete;
-  LammpsDumpReader& operator=(const LammpsDumpReader&) = delete;
 
   const std::string& path() const override { return path_; }
   std::size_t n_particles() const override { return n_; }
@@ -87,8 +86,13 @@ class LammpsDumpReader final : public TrajectoryReader {
                  double* size_value, std::vector<std::int64_t>* ids_out) const;
   std::string where(std::size_t frame) const;
 
+  // A member, not a destructor, closes the file: a constructor that throws
+  // (a bad dump) runs no destructor of its own, only its members'.
+  struct GzClose {
+    void operator()(gzFile f) const { gzclose(f); }
+  };
   std::string path_;
-  mutable gzFile file_ = nullptr;
+  std::unique_ptr<std::remove_pointer_t<gzFile>, GzClose> file_;
   mutable std::mutex mutex_;
   std::size_t n_ = 0;
   std::vector<FrameIndex> frames_;
