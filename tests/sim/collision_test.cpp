@@ -64,8 +64,9 @@ TEST(PairRestitution, ConvergesWithDt) {
 
 // A particle falling onto the bottom wall; the wall may move. Returns the
 // restitution relative to the wall's velocity at entry and exit.
-double wall_restitution(double eps, double amplitude_d) {
+double wall_restitution(double eps, double amplitude_d, double dt = 1e-6) {
   Config c = test::isolated(0.9);
+  c.run.dt = dt;
   c.contact.wall_restitution = eps;
   c.drive.amplitude = amplitude_d;
   c.system.n_particles = 1;
@@ -82,7 +83,7 @@ double wall_restitution(double eps, double amplitude_d) {
   const double v_in = s.vz[0];
   double w_in = 0, w_out = 0;
   bool touched = false, left = false;
-  for (int n = 0; n < 100000; ++n) {
+  for (long n = 0; n < static_cast<long>(0.1 / dt); ++n) {
     const double t = sim.time();
     const double gap = sim.state().z[0] - drive.bottom(t) - 0.5 * p.particles.d;
     if (!touched && gap < 0) {
@@ -124,6 +125,40 @@ TEST(WallRestitution, DefaultWallDashpotGivesThesisValue) {
   EXPECT_NEAR(eps_w, 0.928, 5e-4);
   c.contact.wall_restitution = eps_w;
   EXPECT_NEAR(wall_restitution(eps_w, 0.0), eps_w, 0.005 * eps_w);
+}
+
+// A larger step for long runs (docs/validation.md, time step): 2e-6 s leaves
+// 63 steps per contact (t_c = 1.26e-4 s). What a collision does to the gas is
+// the share of energy it takes, 1 - eps^2: that must stay within 1 % of its
+// target over every impact phase on the time grid, for pairs and for the
+// walls, resting or driven. (4e-6 s misses by 1.3 % at eps = 0.9: not
+// validated.)
+double loss_error(double measured, double eps) { return (1 - measured * measured) / (1 - eps * eps) - 1; }
+
+constexpr double kLargerStep = 2e-6;
+
+TEST(TimeStep, PairRestitutionOverContactPhasesAtTheLargerStep) {
+  const double dt = kLargerStep;
+  for (const double eps : {0.6, 0.9}) {
+    double lo = 1, hi = 0;
+    for (int k = 0; k < 8; ++k) {
+      const double e = pair_restitution(eps, dt, k / 8.0);
+      lo = std::min(lo, e);
+      hi = std::max(hi, e);
+    }
+    std::printf("dt %.0e s: pair eps %.2f over 8 phases %.6f .. %.6f\n", dt, eps, lo, hi);
+    EXPECT_NEAR(loss_error(lo, eps), 0.0, 0.01);
+    EXPECT_NEAR(loss_error(hi, eps), 0.0, 0.01);
+  }
+}
+
+TEST(TimeStep, WallRestitutionAtTheLargerStep) {
+  const double dt = kLargerStep;
+  for (const double amplitude : {0.0, 0.46}) {
+    const double e = wall_restitution(0.9, amplitude, dt);
+    std::printf("dt %.0e s: wall eps 0.9 at A = %.2f d: %.6f\n", dt, amplitude, e);
+    EXPECT_NEAR(loss_error(e, 0.9), 0.0, 0.01);
+  }
 }
 
 }  // namespace

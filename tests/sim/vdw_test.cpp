@@ -101,6 +101,19 @@ TEST(Vdw, Table21CapturedWellDepth) {
   }
 }
 
+// The default well (h0 = 0.2 nm, c = 100) at the larger steps validated for
+// long runs (docs/validation.md, time step): an approach at the drive
+// velocity must still receive U0 to 0.1 % (the error grows as the step: 8e-6 s
+// gives 2e-3). The sampled area is printed, not tested: where the few samples
+// of the contact spike fall moves it by ~1 % either way.
+TEST(Vdw, DefaultWellIsCapturedAtLargerSteps) {
+  for (const double dt : {1e-6, 2e-6, 4e-6}) {
+    const Captured s = captured_fraction(VdwModel::shifted, dt, 2e-10);
+    std::printf("shifted, h0 = 0.2 nm, dt %.0e s: work %.7f sampled %.7f\n", dt, s.work, s.sampled);
+    EXPECT_NEAR(s.work, 1.0, 1e-3);
+  }
+}
+
 // After a head-on collision a pair leaves with eps^2 of its kinetic energy at
 // contact, KE0 + U0; it escapes only if that exceeds U0.
 struct Outcome {
