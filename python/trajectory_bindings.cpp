@@ -94,7 +94,8 @@ class Trajectory {
   TrajectoryInput input_;
 };
 
-py::object classify(const std::string& path, std::size_t last, std::int64_t spacing, std::size_t min_frames,
+py::object classify(const std::string& path, std::size_t last, std::optional<std::int64_t> spacing,
+                    double spacing_time, std::size_t min_frames,
                     std::optional<std::int64_t> from_step, const py::object& diameter, double rc, double dc, int xi_min,
                     const std::optional<std::string>& thresholds_file,
                     const std::optional<std::map<std::string, double>>& thresholds, const std::string& protocol,
@@ -102,7 +103,8 @@ py::object classify(const std::string& path, std::size_t last, std::int64_t spac
   // The classify command's options, resolved by its own code (classify_cli.hpp).
   ClassifyCli cli;
   cli.options.last = last;
-  cli.options.spacing = spacing;
+  if (spacing) cli.spacing = *spacing;
+  cli.options.spacing_time = spacing_time;
   cli.options.min_frames = min_frames;
   cli.options.analysis = AnalysisSettings{rc, dc, xi_min};
   if (from_step) cli.from_step = *from_step;
@@ -112,7 +114,8 @@ py::object classify(const std::string& path, std::size_t last, std::int64_t spac
     for (const auto& [name, value] : *thresholds) cli.thresholds.push_back(name + "=" + shortest(value));
   if (last < 1) fail("last", "must be positive");
   if (min_frames < 1) fail("min_frames", "must be positive");
-  if (spacing < 0) fail("spacing", "must not be negative");
+  if (spacing && *spacing < 0) fail("spacing", "must not be negative");
+  if (!(spacing_time >= 0)) fail("spacing_time", "must not be negative");
   const ClassifyOptions options = resolve(cli);
   ThreadScope scope(threads);
   RunClassifier run(options);
@@ -206,7 +209,8 @@ Raises granvdw.Error naming the file (and frame and line of a dump).)");
 }
 
 void bind_classify(py::module_& m) {
-  m.def("classify", &classify, py::arg("path"), py::kw_only(), py::arg("last") = 20, py::arg("spacing") = 1000000,
+  m.def("classify", &classify, py::arg("path"), py::kw_only(), py::arg("last") = 20, py::arg("spacing") = py::none(),
+        py::arg("spacing_time") = 1.0,
         py::arg("min_frames") = 3, py::arg("from_step") = py::none(), py::arg("diameter") = py::none(),
         py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6, py::arg("thresholds_file") = py::none(),
         py::arg("thresholds") = py::none(), py::arg("protocol") = "", py::arg("start_amplitude") = NAN,
@@ -217,7 +221,7 @@ Returns the JSON report as a dict: "label", "margin", "nearest" (the
 criterion closest to its threshold), "evidence", "decisions",
 "parameters", "steady", "frame_steps", "thresholds", "warnings"
 (docs/phases.md). The keywords are the CLI's options: last (--last),
-spacing, min_frames, from_step, diameter, rc, dc, xi_min,
+spacing, spacing_time (--spacing-time), min_frames, from_step, diameter, rc, dc, xi_min,
 thresholds_file (--thresholds), thresholds (a dict, --threshold
 name=value each), protocol, start_amplitude, strict, threads.
 Raises granvdw.Error naming the file for unreadable input.)");

@@ -20,6 +20,7 @@ struct ClassifyCli {
   std::string thresholds_file;
   std::vector<std::string> thresholds;  // name=value
   std::int64_t from_step = -1;
+  std::int64_t spacing = -1;  // steps; -1: from spacing_time
   int threads = 0;
 };
 
@@ -27,8 +28,12 @@ inline void add_classify_options(CLI::App& cmd, ClassifyCli& o) {
   cmd.add_option("--last", o.options.last, "pool at most LAST frames of the steady part")
       ->capture_default_str()
       ->check(usage::positive());
-  cmd.add_option("--spacing", o.options.spacing,
-                 "steps between pooled frames, at least (the plug's correlation time; 0: consecutive frames)")
+  cmd.add_option("--spacing", o.spacing,
+                 "steps between pooled frames, at least (0: consecutive frames; default: --spacing-time in the "
+                 "run's steps)")
+      ->check(usage::non_negative());
+  cmd.add_option("--spacing-time", o.options.spacing_time,
+                 "time between pooled frames, at least, in s (the plug's correlation time)")
       ->capture_default_str()
       ->check(usage::non_negative());
   cmd.add_option("--min-frames", o.options.min_frames,
@@ -60,6 +65,7 @@ inline ClassifyOptions resolve(const ClassifyCli& o) {
   if (!o.thresholds_file.empty()) r.thresholds = load_thresholds(o.thresholds_file, r.thresholds);
   apply_thresholds(r.thresholds, o.thresholds);
   if (o.from_step >= 0) r.from_step = o.from_step;
+  if (o.spacing >= 0) r.spacing = o.spacing;
   if (!o.diameter.empty()) r.diameter = parse_length(o.diameter, "--diameter");
   if (o.threads > 0) omp_set_num_threads(o.threads);
   return r;

@@ -59,8 +59,9 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
   else
     out += std::string("  steady      ") + (s.steady ? "yes, from step " : "NO (transient cut at step ") +
            std::to_string(s.start_step) + (s.steady ? "\n" : ")\n");
-  std::snprintf(buf, sizeof buf, "  frames      %zu, steps %lld to %lld\n", run.frame_steps().size(),
-                static_cast<long long>(run.frame_steps().front()), static_cast<long long>(run.frame_steps().back()));
+  std::snprintf(buf, sizeof buf, "  frames      %zu, steps %lld to %lld, at least %lld apart\n",
+                run.frame_steps().size(), static_cast<long long>(run.frame_steps().front()),
+                static_cast<long long>(run.frame_steps().back()), static_cast<long long>(run.spacing()));
   out += buf;
   std::snprintf(buf, sizeof buf,
                 "  evidence    gas (N_b = 0)         %.3f of all (q6 = 0 peak); gas_phi %.4f beside the dense part\n"
@@ -267,6 +268,8 @@ std::string classify_json_report(const RunClassifier& run, const std::string& pr
   parameters_json(j, run.parameters(), e, protocol, start_amplitude);
   steady_json(j, run.steadiness());
   array(j, "frame_steps", run.frame_steps());
+  j.key("spacing");
+  j.value(run.spacing());
   evidence_json(j, e, run.evidence().plug_motion(), t);
   decisions_json(j, c);
   j.key("thresholds");

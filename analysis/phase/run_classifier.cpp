@@ -91,7 +91,8 @@ RunParameters parameters_of(const Config& c) {
 RunClassifier::RunClassifier(ClassifyOptions options)
     : options_(std::move(options)), evidence_(options_.thresholds), classifier_(options_.thresholds) {
   if (options_.last == 0) fail("classify", "--last must be at least 1");
-  if (options_.spacing < 0) fail("classify", "--spacing must not be negative");
+  if (options_.spacing && *options_.spacing < 0) fail("classify", "--spacing must not be negative");
+  if (!(options_.spacing_time >= 0)) fail("classify", "--spacing-time must not be negative");
 }
 
 void RunClassifier::compute(const std::string& path) {
@@ -112,6 +113,7 @@ void RunClassifier::compute(const std::string& path) {
   if (!d && config) d = config->particles.diameter;
   if (!d) fail(path, "stores no particle diameter; give it (--diameter)");
 
+  spacing_ = spacing_steps(reader, config);
   steadiness_ = test_steadiness(reader, config);
   for (const std::string& s : steadiness_.drifting) warnings_.push_back("not steady: " + s);
   const std::vector<std::size_t> chosen = pooled_frames(reader);
@@ -148,6 +150,24 @@ std::optional<Config> RunClassifier::read_config(const TrajectoryReader& reader)
   return config;
 }
 
+// The spacing in the run's steps: as given, else spacing_time over the step
+// the frames' times show (a dump's own units too), else the stored run.dt.
+std::int64_t RunClassifier::spacing_steps(const TrajectoryReader& reader, const std::optional<Config>& config) {
+  if (options_.spacing) return *options_.spacing;
+  const std::size_t last = reader.n_frames() - 1;
+  double dt = NAN;
+  if (last > 0 && reader.step(last) > reader.step(0) && reader.time(last) > reader.time(0))
+    dt = (reader.time(last) - reader.time(0)) / static_cast<double>(reader.step(last) - reader.step(0));
+  else if (config)
+    dt = config->run.dt;
+  if (!(dt > 0)) {
+    warnings_.emplace_back("the file tells no time step: frames pooled 1000000 steps apart (1 s at dt = 1e-6 s; "
+                           "give --spacing in steps)");
+    return 1000000;
+  }
+  return std::llround(options_.spacing_time / dt);
+}
+
 // The frames to pool: independent frames at or after the steady start.
 std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& reader) {
   const std::size_t nf = reader.n_frames();
@@ -165,7 +185,7 @@ std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& re
     warnings_.emplace_back(buf);
     first = 0;
   }
-  std::vector<std::size_t> chosen = spaced_frames(steps, first, options_.spacing, options_.last);
+  std::vector<std::size_t> chosen = spaced_frames(steps, first, spacing_, options_.last);
   if (chosen.size() < std::min(options_.min_frames, options_.last)) {
     const std::size_t begin = std::max(first, nf > options_.last ? nf - options_.last : 0);
     std::snprintf(buf, sizeof buf,
@@ -173,13 +193,13 @@ std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& re
                   "(--spacing, the plug's correlation time); pooled the last %zu frames instead, which are not "
                   "independent",
                   chosen.size(), static_cast<long long>(steps[first]), static_cast<long long>(steps[nf - 1]),
-                  static_cast<long long>(options_.spacing), nf - begin);
+                  static_cast<long long>(spacing_), nf - begin);
     warnings_.emplace_back(buf);
     chosen.clear();
     for (std::size_t i = begin; i < nf; ++i) chosen.push_back(i);
   } else if (chosen.size() < options_.last && first > 0) {
     std::snprintf(buf, sizeof buf, "only %zu frames at or after step %lld are %lld or more steps apart (asked for %zu)",
-                  chosen.size(), static_cast<long long>(start), static_cast<long long>(options_.spacing),
+                  chosen.size(), static_cast<long long>(start), static_cast<long long>(spacing_),
                   options_.last);
     warnings_.emplace_back(buf);
   }

@@ -41,13 +41,17 @@ struct RunParameters {
 // Frames pooled (thesis 4.2.1, "20 independent, steady-state snapshots"):
 // up to `last` frames of the steady part, each at least `spacing` steps
 // after the one before (frame_spacing.hpp), ending with the last frame. The
-// spacing stands for the plug's correlation time. When fewer than
+// spacing stands for the plug's correlation time, a time: unless given in
+// steps it is `spacing_time` in the run's own steps (1e6 steps at the
+// default 1e-6 s, 5e5 at 2e-6 s; the step from the frames' times, else the
+// stored run.dt). When fewer than
 // `min_frames` frames are that far apart, the last `last` frames of the
 // steady part are pooled instead, with a warning that they are not
 // independent.
 struct ClassifyOptions {
   std::size_t last = 20;                  // frames to pool, at most
-  std::int64_t spacing = 1000000;         // steps between pooled frames, at least
+  std::optional<std::int64_t> spacing;    // steps between pooled frames, at least
+  double spacing_time = 1.0;              // s, when `spacing` is not given
   std::size_t min_frames = 3;             // fewer independent frames: fall back, warn
   std::optional<std::int64_t> from_step;  // overrides the detected steady start
   std::optional<double> diameter;         // for files that do not store it (m)
@@ -73,6 +77,7 @@ class RunClassifier {
   const RunParameters& parameters() const { return parameters_; }
   const Steadiness& steadiness() const { return steadiness_; }
   const std::vector<std::int64_t>& frame_steps() const { return frame_steps_; }  // frames pooled
+  std::int64_t spacing() const { return spacing_; }  // steps between pooled frames, at least, as applied
   const PhaseEvidence& evidence() const { return evidence_; }
   const PhaseClassifier& classifier() const { return classifier_; }
   // Everything a reader should know before trusting the label.
@@ -81,6 +86,7 @@ class RunClassifier {
  private:
   // The steps of compute(), in this order.
   std::optional<Config> read_config(const TrajectoryReader& reader);
+  std::int64_t spacing_steps(const TrajectoryReader& reader, const std::optional<Config>& config);
   std::vector<std::size_t> pooled_frames(const TrajectoryReader& reader);
 
   ClassifyOptions options_;
@@ -88,6 +94,7 @@ class RunClassifier {
   RunParameters parameters_;
   Steadiness steadiness_;
   std::vector<std::int64_t> frame_steps_;
+  std::int64_t spacing_ = 0;
   PhaseEvidence evidence_;
   PhaseClassifier classifier_;
   std::vector<std::string> warnings_;

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Quick per-frame structure series of validation runs, readable while they run.
 
-For each trajectory and every k-th frame: the gas fraction (particles in
+For each trajectory and every k-th frame: its step and time, the gas fraction (particles in
 aggregates of fewer than 10 particles, neighbours within 1.01 d, as the
 classifier's gas_fraction), the largest aggregate, the mean coordination of
 the rest, and the x extent of the largest aggregate. A cheap monitor for
@@ -57,21 +57,22 @@ def main():
             d = f["parameters/particles"].attrs["diameter"]
             pos = f["particles/all/position"]
             steps = pos["step"][()]
+            times = pos["time"][()]
             edges = f["particles/all/box/edges"][()]
             rows = []
             for k in list(range(0, len(steps), a.every)) + ([len(steps) - 1] if (len(steps) - 1) % a.every else []):
                 v = pos["value"][k]
                 if not np.all(np.isfinite(v)):
                     break
-                rows.append((steps[k],) + frame_row(v.astype(float), edges, d))
+                rows.append((steps[k],) + frame_row(v.astype(float), edges, d) + (times[k],))
         print(f"# {path}")
         print(f"{'step':>10} {'gas':>6} {'largest':>8} {'Z_dense':>8} {'x_extent/d':>10}")
         for r in rows:
             print(f"{r[0]:>10d} {r[1]:6.3f} {r[2]:8.3f} {r[3]:8.2f} {r[4]:10.1f}")
         if a.csv:
-            header = "step,gas_fraction,largest_aggregate,z_dense,x_extent_d"
+            header = "step,gas_fraction,largest_aggregate,z_dense,x_extent_d,time_s"
             np.savetxt(a.csv, np.array(rows), delimiter=",", header=header, comments="",
-                       fmt=["%d", "%.4f", "%.4f", "%.3f", "%.2f"])
+                       fmt=["%d", "%.4f", "%.4f", "%.3f", "%.2f", "%.6g"])
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ the dense mode and of the whole distribution, the fcc/hcp q6 peak weights,
 Z at r_c and at the first g(r) minimum, xi = 12 clusters, and the thesis's
 observation beside it.
 
-    data/validation/table.py [--runs data/validation/runs.csv] [--spacing 250000] [--last 6]
+    data/validation/table.py [--runs data/validation/runs.csv] [--spacing-time 0.25] [--last 6]
 """
 import argparse
 import csv
@@ -45,7 +45,7 @@ def run_parameters(path):
 
 
 def classify(analyze, path, spacing, last):
-    cmd = [analyze, "classify", path, "--json", "--threads", "1", "--spacing", str(spacing), "--last", str(last)]
+    cmd = [analyze, "classify", path, "--json", "--threads", "1", "--spacing-time", str(spacing), "--last", str(last)]
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode != 0:
         sys.exit(f"table.py: {' '.join(cmd)} failed: {out.stderr.strip()}")
@@ -68,7 +68,7 @@ def main():
     ap.add_argument("--runs", default=os.path.join(ROOT, "data", "validation", "runs.csv"))
     ap.add_argument("--dir", default=os.path.join(ROOT, "out", "validation"))
     ap.add_argument("--analyze", default=os.path.join(ROOT, "build", "analysis", "cli", "granvdw-analyze"))
-    ap.add_argument("--spacing", type=int, default=250000, help="steps between pooled frames")
+    ap.add_argument("--spacing-time", type=float, default=0.25, help="seconds between pooled frames")
     ap.add_argument("--last", type=int, default=6, help="frames pooled")
     a = ap.parse_args()
     with open(a.runs, newline="") as f:
@@ -82,7 +82,7 @@ def main():
         if r["series"] != series:
             series = r["series"]
             print(f"\n**{series}**\n\n{HEADER}\n" + "|---" * (HEADER.count("|") - 1) + "|")
-        print(row(r["name"], r["thesis"], run_parameters(path), classify(a.analyze, path, a.spacing, a.last)))
+        print(row(r["name"], r["thesis"], run_parameters(path), classify(a.analyze, path, a.spacing_time, a.last)))
 
 
 if __name__ == "__main__":

@@ -137,6 +137,30 @@ TEST_F(RealRun, FramesAreSpacedWhenTheyCanBe) {
   EXPECT_EQ(sparse.frame_steps(), (std::vector<std::int64_t>{1000, 2500, 4000}));
 }
 
+// The spacing is a time: in a run at twice the step, 1.5 ms are 750 steps
+// (the frames' times tell it), where 1500 steps would pool only two frames.
+TEST_F(RealRun, DefaultSpacingIsATimeInTheRunsOwnSteps) {
+  const std::string coarse = temp_path("coarse.h5");
+  const std::string cmd = std::string(GRANVDW_BINARY_DIR) + "/sim/granvdw-sim " + GRANVDW_SOURCE_DIR +
+                          "/data/thesis.toml -o " + coarse + " --force -q --threads 1 --set init.mode=file" +
+                          " --set init.from=" + run_ + " --set init.frame=0 --set run.dt=2e-6 --set run.steps=2000" +
+                          " --set output.snapshot_every=250 --set output.checkpoint_every=0" +
+                          " --set drive.amplitude=0.1 --set system.n_particles=" + std::to_string(plug_and_gas().size()) +
+                          " --set box.lx=" + number(plug_and_gas().box.lx / kD) +
+                          " --set box.ly=" + number(plug_and_gas().box.ly / kD) +
+                          " --set box.lz=" + number(plug_and_gas().box.lz() / kD);
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ClassifyOptions o;
+  o.last = 4;
+  o.spacing_time = 1.5e-3;
+  o.from_step = 0;
+  RunClassifier run(o);
+  run.compute(coarse);
+  EXPECT_EQ(run.spacing(), 750);
+  EXPECT_EQ(run.frame_steps(), (std::vector<std::int64_t>{500, 1250, 2000}));
+  std::filesystem::remove(coarse);
+}
+
 TEST_F(RealRun, CommandLineReportsLabelAndEvidence) {
   const std::string json = temp_path("classify.json"), row = temp_path("row.csv");
   const std::string cmd = std::string(GRANVDW_BINARY_DIR) + "/analysis/cli/granvdw-analyze classify " + run_ +
