@@ -123,14 +123,15 @@ void run_xdmf(XdmfOptions o) {
   if (detect_format(o.input.path) != TrajectoryFormat::h5md)
     fail(o.input.path, "is not HDF5: the XDMF of a trajectory points into its HDF5 datasets. With --particles FILE "
                        "the positions and per-particle values go to FILE, which the XDMF then describes");
-  const H5mdReader reader(o.input.path);
+  const ReaderOptions how = reader_options(o.input);
+  const H5mdReader reader(o.input.path, how.group, how.diameter, how.walls);
   std::vector<std::size_t> frames;
   try {
     frames = select_frames(o.input.frames, reader.n_frames());
   } catch (const Error& e) {
     fail(o.input.path, e.what());
   }
-  xdmf::Series s = selected(xdmf::describe_trajectory(o.input.path, out), frames);
+  xdmf::Series s = selected(xdmf::describe_trajectory(reader, out), frames);
   s.version = o.xdmf2 ? 2 : 3;
   xdmf::write(out, s);
 }

@@ -21,15 +21,6 @@ std::optional<double> diameter_option(const InputOptions& o) {
   return parse_length(o.diameter, "--diameter");
 }
 
-ReaderOptions reader_options(const InputOptions& o) {
-  ReaderOptions r;
-  r.group = o.group;
-  r.diameter = diameter_option(o);
-  if (!o.length_unit.empty()) r.length_unit = o.length_unit;
-  if (!o.walls.empty()) r.walls = parse_walls(o.walls, "--walls");
-  return r;
-}
-
 double settle_diameter(const TrajectoryReader& reader, const std::string& option) {
   const auto from_file = reader.diameter();
   if (reader.reduced_units()) return parse_length(option, "--diameter");  // lengths are in diameters
@@ -47,6 +38,15 @@ double settle_diameter(const TrajectoryReader& reader, const std::string& option
 }
 
 }  // namespace
+
+ReaderOptions reader_options(const InputOptions& o) {
+  ReaderOptions r;
+  r.group = o.group;
+  r.diameter = diameter_option(o);
+  if (!o.length_unit.empty()) r.length_unit = o.length_unit;
+  if (!o.walls.empty()) r.walls = parse_walls(o.walls, "--walls");
+  return r;
+}
 
 TrajectoryInput::TrajectoryInput(const InputOptions& options)
     : options_(options), reader_(open_trajectory(options.path, reader_options(options))) {

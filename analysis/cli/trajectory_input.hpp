@@ -9,14 +9,18 @@
 #include <string>
 #include <vector>
 
-#include "frame.hpp"
 #include <memory>
 
+#include "frame.hpp"
 #include "granvdw/trajectory_reader.hpp"
 #include "options.hpp"
 #include "pipeline.hpp"
 
 namespace granvdw {
+
+// The reader's options from the command line's (--group, --diameter,
+// --length-unit, --walls).
+ReaderOptions reader_options(const InputOptions& o);
 
 class TrajectoryInput {
  public:

@@ -188,12 +188,13 @@ void write(const std::string& path, const Series& s) {
   if (ec) fail(path, "cannot write the XDMF file: " + ec.message());
 }
 
-Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_path) {
-  const H5mdReader reader(h5_path);
+Series describe_trajectory(const H5mdReader& reader, const std::string& xdmf_path) {
+  const std::string& h5_path = reader.path();
   h5::Id file = h5::open_readonly(h5_path);
   if (!file.valid()) fail(h5_path, "cannot open HDF5 file");
 
-  const std::string pos = "/particles/all/position/value", vel = "/particles/all/velocity/value";
+  const std::string base = "/particles/" + reader.group();
+  const std::string pos = base + "/position/value", vel = base + "/velocity/value";
   Series s;
   s.n = reader.n_particles();
   double scale = 1;
@@ -209,7 +210,7 @@ Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_p
   if (with_velocity) {
     v = inspect(file, vel, h5_path);
     // Only velocities stored at the frames' own steps belong to them.
-    const auto steps = h5::read_array(file, "particles/all/velocity/step", h5_path);
+    const auto steps = h5::read_array(file, base + "/velocity/step", h5_path);
     with_velocity = v.dims[0] >= reader.n_frames() && steps.size() >= reader.n_frames();
     for (std::size_t k = 0; with_velocity && k < reader.n_frames(); ++k)
       with_velocity = static_cast<std::int64_t>(steps[k]) == reader.step(k);
@@ -237,14 +238,6 @@ Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_p
   return s;
 }
 
-std::string stored_length_unit(const std::string& h5_path) {
-  h5::silence_errors();
-  h5::Id file = h5::open_readonly(h5_path);
-  if (!file.valid()) fail(h5_path, "cannot open HDF5 file");
-  h5::Id d = h5::open_dataset(file, "/particles/all/position/value", h5_path);
-  return h5::has_attr(d, "unit") ? h5::read_attr_string(d, "unit") : std::string();
-}
-
 std::string path_beside(const std::string& h5_path) {
   return fs::path(h5_path).replace_extension(".xdmf").string();
 }
@@ -267,7 +260,7 @@ void refresh_beside(const std::string& h5_path) {
   const std::string out = path_beside(h5_path);
   try {
     if (!has_frames(h5_path)) return;
-    write(out, describe_trajectory(h5_path, out));
+    write(out, describe_trajectory(H5mdReader(h5_path), out));
   } catch (const std::exception& e) {
     log::warn(std::string("no ParaView description written: ") + e.what());
   }

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "granvdw/h5md_reader.hpp"
+
 namespace granvdw::xdmf {
 
 // One HDF5 dataset, or with `frame` >= 0 the slice [frame] of a dataset
@@ -55,12 +57,9 @@ struct Series {
 void write(const std::string& path, const Series& series);
 
 // The XDMF of an H5MD trajectory: every complete frame, positions and (when
-// stored at the same steps) velocities read in place from the file.
-Series describe_trajectory(const std::string& h5_path, const std::string& xdmf_path);
-
-// The `unit` attribute of the positions of an H5MD file, "" when they have
-// none (reduced units: the analysis then works in the file's own unit).
-std::string stored_length_unit(const std::string& h5_path);
+// stored at the same steps) velocities of the reader's particles group, read
+// in place from the file.
+Series describe_trajectory(const H5mdReader& reader, const std::string& xdmf_path);
 
 // RUN.h5 -> RUN.xdmf (the extension replaced, any other appended).
 std::string path_beside(const std::string& h5_path);

@@ -93,6 +93,19 @@ class MDAnalysisH5md(TempDirTest):
         self.assertIn("/particles/trajectory/box: is periodic in z", p.stderr)
         self.assertIn("--walls ZLO,ZHI", p.stderr)
 
+    def test_xdmf_points_into_its_group(self):
+        # ParaView reads the positions where the XDMF says they are: MDAnalysis's
+        # group, in its Angstrom, with the box in the same unit.
+        out = self.path("mda.xdmf")
+        p = analyze(["xdmf", self.mda, "--walls", self.walls, "-q", "-o", out])
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(out) as f:
+            text = f.read()
+        self.assertIn("mda.h5md:/particles/trajectory/position/value", text)
+        self.assertNotIn("/particles/all/", text)
+        self.assertIn('Precision="4"', text)
+        self.assertIn(">%.0f</DataItem>" % float(self.edges[0]), text)  # lx, Angstrom
+
     def test_groups(self):
         with h5py.File(self.mda, "r+") as f:
             f.create_group("particles/solvent")
