@@ -5,7 +5,7 @@ Runs at different time steps compare at the same time, not the same step:
 the x axis is the CSV's time_s column, or step x 1e-6 s for series written
 before it had one (all runs then used dt = 1e-6 s).
 
-    data/validation/plot_series.py SERIES.csv... -o FIG.png [--column gas_fraction] [--title T]
+    data/validation/plot_series.py SERIES.csv... -o FIG.png [--column gas_fraction] [--title T] [--logy]
 """
 import argparse
 import os
@@ -29,6 +29,7 @@ def main():
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--column", default="gas_fraction")
     ap.add_argument("--title", default="")
+    ap.add_argument("--logy", action="store_true", help="logarithmic y axis (a gas fraction's tail)")
     a = ap.parse_args()
     fig, ax = plt.subplots(figsize=(6.4, 3.8))
     for path in a.series:
@@ -39,6 +40,8 @@ def main():
     ax.set_xlabel("time (s)")
     ax.set_ylabel(a.column.replace("_", " "))
     ax.set_title(a.title)
+    if a.logy:
+        ax.set_yscale("log")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(a.output, dpi=120)

@@ -137,28 +137,28 @@ double loss_error(double measured, double eps) { return (1 - measured * measured
 
 constexpr double kLargerStep = 2e-6;
 
-TEST(TimeStep, PairRestitutionOverContactPhasesAtTheLargerStep) {
-  const double dt = kLargerStep;
-  for (const double eps : {0.6, 0.9}) {
-    double lo = 1, hi = 0;
-    for (int k = 0; k < 8; ++k) {
-      const double e = pair_restitution(eps, dt, k / 8.0);
-      lo = std::min(lo, e);
-      hi = std::max(hi, e);
+TEST(TimeStep, PairLossOverContactPhases) {
+  for (const double dt : {1e-6, kLargerStep})
+    for (const double eps : {0.6, 0.9}) {
+      double lo = 1, hi = 0;
+      for (int k = 0; k < 8; ++k) {
+        const double e = pair_restitution(eps, dt, k / 8.0);
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+      }
+      std::printf("dt %.0e s: pair eps %.2f over 8 phases %.6f .. %.6f\n", dt, eps, lo, hi);
+      EXPECT_NEAR(loss_error(lo, eps), 0.0, 0.01);
+      EXPECT_NEAR(loss_error(hi, eps), 0.0, 0.01);
     }
-    std::printf("dt %.0e s: pair eps %.2f over 8 phases %.6f .. %.6f\n", dt, eps, lo, hi);
-    EXPECT_NEAR(loss_error(lo, eps), 0.0, 0.01);
-    EXPECT_NEAR(loss_error(hi, eps), 0.0, 0.01);
-  }
 }
 
-TEST(TimeStep, WallRestitutionAtTheLargerStep) {
-  const double dt = kLargerStep;
-  for (const double amplitude : {0.0, 0.46}) {
-    const double e = wall_restitution(0.9, amplitude, dt);
-    std::printf("dt %.0e s: wall eps 0.9 at A = %.2f d: %.6f\n", dt, amplitude, e);
-    EXPECT_NEAR(loss_error(e, 0.9), 0.0, 0.01);
-  }
+TEST(TimeStep, WallLoss) {
+  for (const double dt : {1e-6, kLargerStep})
+    for (const double amplitude : {0.0, 0.46}) {
+      const double e = wall_restitution(0.9, amplitude, dt);
+      std::printf("dt %.0e s: wall eps 0.9 at A = %.2f d: %.6f\n", dt, amplitude, e);
+      EXPECT_NEAR(loss_error(e, 0.9), 0.0, 0.01);
+    }
 }
 
 }  // namespace
