@@ -94,10 +94,9 @@ class Trajectory {
   TrajectoryInput input_;
 };
 
-py::object classify(const std::string& path, std::size_t last, std::optional<std::int64_t> spacing,
-                    double spacing_time, std::size_t min_frames,
-                    std::optional<std::int64_t> from_step, const py::object& diameter, double rc, double dc, int xi_min,
-                    const std::optional<std::string>& thresholds_file,
+py::object classify(const std::string& path, std::size_t last, std::optional<std::int64_t> spacing, double spacing_time,
+                    std::size_t min_frames, std::optional<std::int64_t> from_step, const py::object& diameter,
+                    double rc, double dc, int xi_min, const std::optional<std::string>& thresholds_file,
                     const std::optional<std::map<std::string, double>>& thresholds, const std::string& protocol,
                     double start_amplitude, bool strict, std::optional<int> threads) {
   // The classify command's options, resolved by its own code (classify_cli.hpp).
@@ -210,11 +209,10 @@ Raises granvdw.Error naming the file (and frame and line of a dump).)");
 
 void bind_classify(py::module_& m) {
   m.def("classify", &classify, py::arg("path"), py::kw_only(), py::arg("last") = 20, py::arg("spacing") = py::none(),
-        py::arg("spacing_time") = 1.0,
-        py::arg("min_frames") = 3, py::arg("from_step") = py::none(), py::arg("diameter") = py::none(),
-        py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6, py::arg("thresholds_file") = py::none(),
-        py::arg("thresholds") = py::none(), py::arg("protocol") = "", py::arg("start_amplitude") = NAN,
-        py::arg("strict") = false, py::arg("threads") = py::none(),
+        py::arg("spacing_time") = 1.0, py::arg("min_frames") = 3, py::arg("from_step") = py::none(),
+        py::arg("diameter") = py::none(), py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6,
+        py::arg("thresholds_file") = py::none(), py::arg("thresholds") = py::none(), py::arg("protocol") = "",
+        py::arg("start_amplitude") = NAN, py::arg("strict") = false, py::arg("threads") = py::none(),
         R"(Phase label of a run, as `granvdw-analyze classify --json` gives it.
 
 Returns the JSON report as a dict: "label", "margin", "nearest" (the

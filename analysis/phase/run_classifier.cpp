@@ -161,8 +161,9 @@ std::int64_t RunClassifier::spacing_steps(const TrajectoryReader& reader, const 
   else if (config)
     dt = config->run.dt;
   if (!(dt > 0)) {
-    warnings_.emplace_back("the file tells no time step: frames pooled 1000000 steps apart (1 s at dt = 1e-6 s; "
-                           "give --spacing in steps)");
+    warnings_.emplace_back(
+        "the file tells no time step: frames pooled 1000000 steps apart (1 s at dt = 1e-6 s; "
+        "give --spacing in steps)");
     return 1000000;
   }
   return std::llround(options_.spacing_time / dt);
@@ -199,8 +200,7 @@ std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& re
     for (std::size_t i = begin; i < nf; ++i) chosen.push_back(i);
   } else if (chosen.size() < options_.last && first > 0) {
     std::snprintf(buf, sizeof buf, "only %zu frames at or after step %lld are %lld or more steps apart (asked for %zu)",
-                  chosen.size(), static_cast<long long>(start), static_cast<long long>(spacing_),
-                  options_.last);
+                  chosen.size(), static_cast<long long>(start), static_cast<long long>(spacing_), options_.last);
     warnings_.emplace_back(buf);
   }
   if (!steadiness_.checked && !options_.from_step)

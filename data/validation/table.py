@@ -57,7 +57,8 @@ def row(name, thesis, par, c):
     e = c["evidence"]
     steady = "" if c["steady"]["steady"] else ", not steady"
     return (f"| {name} | {par['box']} | {c['parameters']['A_d']:.2f} | {par['h0']:.2f} | {par['start']} "
-            f"| {par['steps']:.3g} | {par['time']:.3g} | {c['label']} ({c['margin']:.2f}{steady}) | {e['gas_fraction']:.3f} "
+            f"| {par['steps']:.3g} | {par['time']:.3g} | {c['label']} ({c['margin']:.2f}{steady}) "
+            f"| {e['gas_fraction']:.3f} "
             f"| {e['phi_pmax']:.3f} / {e['phi_pmax_all']:.3f} "
             f"| {e['q6_hcp']['weight']:.2f} / {e['q6_fcc']['weight']:.2f} "
             f"| {e['z_dense']:.1f} / {e['z_gmin_dense']:.1f} "

@@ -141,14 +141,14 @@ TEST_F(RealRun, FramesAreSpacedWhenTheyCanBe) {
 // (the frames' times tell it), where 1500 steps would pool only two frames.
 TEST_F(RealRun, DefaultSpacingIsATimeInTheRunsOwnSteps) {
   const std::string coarse = temp_path("coarse.h5");
-  const std::string cmd = std::string(GRANVDW_BINARY_DIR) + "/sim/granvdw-sim " + GRANVDW_SOURCE_DIR +
-                          "/data/thesis.toml -o " + coarse + " --force -q --threads 1 --set init.mode=file" +
-                          " --set init.from=" + run_ + " --set init.frame=0 --set run.dt=2e-6 --set run.steps=2000" +
-                          " --set output.snapshot_every=250 --set output.checkpoint_every=0" +
-                          " --set drive.amplitude=0.1 --set system.n_particles=" + std::to_string(plug_and_gas().size()) +
-                          " --set box.lx=" + number(plug_and_gas().box.lx / kD) +
-                          " --set box.ly=" + number(plug_and_gas().box.ly / kD) +
-                          " --set box.lz=" + number(plug_and_gas().box.lz() / kD);
+  const std::string cmd =
+      std::string(GRANVDW_BINARY_DIR) + "/sim/granvdw-sim " + GRANVDW_SOURCE_DIR + "/data/thesis.toml -o " + coarse +
+      " --force -q --threads 1 --set init.mode=file" + " --set init.from=" + run_ +
+      " --set init.frame=0 --set run.dt=2e-6 --set run.steps=2000" +
+      " --set output.snapshot_every=250 --set output.checkpoint_every=0" +
+      " --set drive.amplitude=0.1 --set system.n_particles=" + std::to_string(plug_and_gas().size()) +
+      " --set box.lx=" + number(plug_and_gas().box.lx / kD) + " --set box.ly=" + number(plug_and_gas().box.ly / kD) +
+      " --set box.lz=" + number(plug_and_gas().box.lz() / kD);
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   ClassifyOptions o;
   o.last = 4;
