@@ -133,7 +133,8 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
 // operations as in those kernels, selected lane by lane, so the forces and
 // powers are theirs bit for bit: near = within r_cut and h < near (what
 // near_slots finds from vdw_slots's gaps), the vdW force alone elsewhere
-// within r_cut, zero beyond; the power is +0 where not near.
+// within r_cut, zero beyond; the power is +0 where not near. Slot q's term
+// goes to s.action[q - q0], like its power.
 GRANVDW_CLONES void dense_slots(const SlotKernel& s, const ContactKernel& k, double near_gap, double* power,
                                 std::size_t q0, std::size_t q1) {
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
@@ -158,7 +159,7 @@ GRANVDW_CLONES void dense_slots(const SlotKernel& s, const ContactKernel& k, dou
     const double vn = (ux[j] - ux[i]) * nx + (uy[j] - uy[i]) * ny + (uz[j] - uz[i]) * nz;
     const double frac = contact_fraction(h, vn, dt);
     const double attract = vdw.force(h), fn = touch ? normal_force(h, vn, frac, stiff, mu, attract) : attract;
-    double* a = action + kTermLanes * q;
+    double* a = action + kTermLanes * (q - q0);
     a[0] = in ? fn * nx : 0.0;
     a[1] = in ? fn * ny : 0.0;
     a[2] = in ? fn * nz : 0.0;
@@ -286,6 +287,51 @@ void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
   for (auto* v : {&near_fx, &near_fy, &near_fz, &near_power}) v->resize(pairs);
 }
 
+namespace {
+
+SlotKernel slot_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double* action) {
+  return {s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), vl.pairs().index.data(), w.lx, w.ly,
+          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
+}
+
+ContactKernel contact_kernel(const ForceField& ff, const State& s, const Walls& w, double dt,
+                             const ForceBuffers& out) {
+  return {s.x.data(), s.y.data(), s.z.data(), out.ux.data(), out.uy.data(), out.uz.data(),
+          w.lx,       w.ly,       ff.d,       ff.contact.k,  ff.contact.mu_pair, dt,
+          ff.vdw.uniform()};
+}
+
+WallKernel wall_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                       ForceBuffers& out) {
+  return {s.z.data(), s.vz.data(), s.az.data(), out.terms.data() + kTermLanes * vl.pairs().index.size(),
+          out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.contact.k,
+          ff.contact.mu_wall, ff.near, 0.5 * dt, dt};
+}
+
+// The list's rows that hold a wall term, within [begin, end).
+std::span<const std::uint32_t> wall_rows(const VerletList& vl, std::size_t begin, std::size_t end) {
+  const std::vector<std::uint32_t>& reached = vl.wall_rows();
+  const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
+  return {first, std::lower_bound(first, reached.end(), end)};
+}
+
+// u^n from the state, after a rebuild (the particles reordered) or at the
+// start; otherwise the move has formed it.
+void predict_velocities(const State& s, double dt, ForceBuffers& out) {
+  if (out.predicted) return;
+  const std::size_t n = s.size();
+  const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+  for (std::size_t i = 0; i < n; ++i) {
+    out.ux[i] = s.vx[i] + hdt * s.ax[i];
+    out.uy[i] = s.vy[i] + hdt * s.ay[i];
+    out.uz[i] = s.vz[i] + hdt * s.az[i];
+  }
+  out.predicted = true;
+}
+
+}  // namespace
+
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out) {
   const std::size_t n = s.size();
@@ -293,21 +339,9 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   const std::size_t slots = pairs.index.size();
   out.resize(n, slots);
   double* action = out.terms.data();
-  const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
-                          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
-  if (!out.predicted) {  // after a rebuild (the particles reordered) or at the start
-    const double hdt = 0.5 * dt;
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-    for (std::size_t i = 0; i < n; ++i) {
-      out.ux[i] = s.vx[i] + hdt * s.ax[i];
-      out.uy[i] = s.vy[i] + hdt * s.ay[i];
-      out.uz[i] = s.vz[i] + hdt * s.az[i];
-    }
-    out.predicted = true;
-  }
-  const ContactKernel contacts{s.x.data(), s.y.data(), s.z.data(), out.ux.data(), out.uy.data(), out.uz.data(),
-                               w.lx,       w.ly,       ff.d,       ff.contact.k,  ff.contact.mu_pair, dt,
-                               ff.vdw.uniform()};
+  const SlotKernel kernel = slot_kernel(ff, s, vl, w, action);
+  predict_velocities(s, dt, out);
+  const ContactKernel contacts = contact_kernel(ff, s, w, dt, out);
   const std::uint32_t* off = pairs.offset.data();
   const std::uint32_t* owner = vl.owner().data();
   const NeighborList& touching = vl.touching();
@@ -318,7 +352,9 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
     const auto touch = static_cast<double>(touching.offset[end] - touching.offset[begin]);
     if (touch >= out.dense_share * static_cast<double>(off[end] - off[begin])) {
       double* power = out.near_power.data() + off[begin];
-      dense_slots(kernel, contacts, ff.near, power, off[begin], off[end]);
+      SlotKernel chunk = kernel;
+      chunk.action = action + kTermLanes * off[begin];
+      dense_slots(chunk, contacts, ff.near, power, off[begin], off[end]);
       // Each row's powers in slot order from 0, as the sparse path adds its
       // near slots: the others add +0.
       for (std::size_t i = begin; i < end; ++i) {
@@ -352,13 +388,8 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
                    std::size_t begin, std::size_t end, ForceBuffers& out) {
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
-  const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
-                         out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.contact.k,
-                         ff.contact.mu_wall, ff.near, 0.5 * dt, dt};
   std::fill(out.p_wall.begin() + begin, out.p_wall.begin() + end, 0.0);
-  const std::vector<std::uint32_t>& reached = vl.wall_rows();
-  const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
-  wall_terms(walls, {first, std::lower_bound(first, reached.end(), end)});
+  wall_terms(wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, begin, end));
   const SumKernel sums{terms.index.data(), vl.term_row().data(), term, out.sums.data()};
   if (static_cast<double>(terms.offset[end] - terms.offset[begin]) >=
       out.row_sum_terms * static_cast<double>(end - begin)) {
@@ -382,6 +413,149 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
     accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
     return false;
   });
+}
+
+namespace {
+
+// What a thread's part of the sweep reads and writes: rows' slots go through
+// dense_slots into the scratch (force and power of up to `capacity` slots),
+// and from there into the force sums of the thread's particles.
+struct SweepKernel {
+  SlotKernel slots;  // action: the scratch's forces
+  ContactKernel contacts;
+  double near;
+  const std::uint32_t *off, *partner;
+  double *sums, *p_diss, *power;
+  std::size_t capacity;
+};
+
+Lanes& lanes(double* p) { return *reinterpret_cast<Lanes*>(p); }  // vector types alias their elements
+
+// Own rows [i0, i1), whose slots are in the scratch: each slot's force adds
+// to its row's sum and is taken from its partner's, if the thread owns that
+// (j < hi); the row's dashpot power from 0 in slot order, as pair_forces.
+void scatter_rows(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t hi) {
+  const std::uint32_t q0 = k.off[i0];
+  double* force = k.slots.action;
+  for (std::size_t i = i0; i < i1; ++i) {
+    Lanes sum = lanes(k.sums + kTermLanes * i);
+    double power = 0;
+    for (std::uint32_t q = k.off[i]; q < k.off[i + 1]; ++q) {
+      const Lanes f = lanes(force + kTermLanes * (q - q0));
+      sum = sum + f;
+      power += k.power[q - q0];
+      const std::uint32_t j = k.partner[q];
+      if (j < hi) lanes(k.sums + kTermLanes * j) -= f;
+    }
+    lanes(k.sums + kTermLanes * i) = sum;
+    k.p_diss[i] = power;
+  }
+}
+
+// Halo rows [i0, i1) (another thread's): only their reactions onto the
+// thread's particles [lo, hi).
+void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t lo, std::size_t hi) {
+  const std::uint32_t q0 = k.off[i0];
+  double* force = k.slots.action;
+  for (std::uint32_t q = q0; q < k.off[i1]; ++q) {
+    const std::uint32_t j = k.partner[q];
+    if (j >= lo && j < hi) lanes(k.sums + kTermLanes * j) -= lanes(force + kTermLanes * (q - q0));
+  }
+}
+
+// Rows [begin, end) in ascending blocks that fill the scratch: the thread's
+// own rows, or (halo) lower rows whose reactions it needs.
+void sweep_rows(const SweepKernel& k, std::size_t begin, std::size_t end, std::size_t lo, std::size_t hi,
+                bool halo) {
+  for (std::size_t i0 = begin; i0 < end;) {
+    std::size_t i1 = i0 + 1;
+    while (i1 < end && k.off[i1 + 1] - k.off[i0] <= k.capacity) ++i1;
+    dense_slots(k.slots, k.contacts, k.near, k.power, k.off[i0], k.off[i1]);
+    if (halo)
+      scatter_halo(k, i0, i1, lo, hi);
+    else
+      scatter_rows(k, i0, i1, hi);
+    i0 = i1;
+  }
+}
+
+// Rows closer than this in index join one halo run (computing a row
+// without reactions for the thread costs less than a short vector loop).
+inline constexpr std::size_t kHaloGap = 8;
+
+// Thread t's halo: the runs of rows below its range with a partner in it.
+void plan_halo(const NeighborList& pairs, std::size_t lo, std::size_t hi, std::vector<SweepPlan::Run>& halo) {
+  halo.clear();
+  for (std::size_t i = 0; i < lo; ++i) {
+    bool reaches = false;
+    for (std::uint32_t q = pairs.offset[i]; q < pairs.offset[i + 1]; ++q)
+      reaches = reaches || (pairs.index[q] >= lo && pairs.index[q] < hi);
+    if (!reaches) continue;
+    const auto row = static_cast<std::uint32_t>(i);
+    if (!halo.empty() && row <= halo.back().end + kHaloGap)
+      halo.back().end = row + 1;
+    else
+      halo.push_back({row, row + 1});
+  }
+}
+
+// Cuts the rows into ranges of equal work (slots, plus a share for a row's
+// own cost), then the halos and scratch of each.
+void plan_sweep(const VerletList& vl, std::size_t threads, SweepPlan& plan) {
+  const NeighborList& pairs = vl.pairs();
+  const std::size_t n = pairs.offset.size() - 1;
+  constexpr std::size_t kRowWork = 2;
+  const std::size_t total = pairs.offset[n] + kRowWork * n;
+  plan.cut.assign(threads + 1, n);
+  plan.cut[0] = 0;
+  std::size_t widest = 0, t = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    widest = std::max<std::size_t>(widest, pairs.offset[i + 1] - pairs.offset[i]);
+    for (; t < threads && pairs.offset[i] + kRowWork * i >= total * t / threads; ++t) plan.cut[t] = i;
+  }
+  plan.halo.resize(threads);
+  plan.scratch.resize(threads);
+  const std::size_t capacity = std::max(SweepPlan::kBlockSlots, widest);
+  for (std::size_t k = 0; k < threads; ++k) {
+    plan_halo(pairs, plan.cut[k], plan.cut[k + 1], plan.halo[k]);
+    plan.scratch[k].resize((kTermLanes + 1) * capacity);
+  }
+  plan.capacity = capacity;
+  plan.builds = vl.builds();
+}
+
+}  // namespace
+
+bool sweeps(const VerletList& vl, const ForceBuffers& out) {
+  return static_cast<double>(vl.touching().index.size()) >=
+         out.sweep_share * static_cast<double>(vl.pairs().index.size());
+}
+
+void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out) {
+  out.resize(s.size(), vl.pairs().index.size());
+  predict_velocities(s, dt, out);
+  if (out.sweep.builds != vl.builds() || out.sweep.cut.size() != threads + 1) plan_sweep(vl, threads, out.sweep);
+}
+
+void sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                  std::size_t thread, ForceBuffers& out) {
+  const SweepPlan& plan = out.sweep;
+  const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
+  double* scratch = out.sweep.scratch[thread].data();
+  const SweepKernel k{slot_kernel(ff, s, vl, w, scratch), contact_kernel(ff, s, w, dt, out), ff.near,
+                      vl.pairs().offset.data(), vl.pairs().index.data(), out.sums.data(), out.p_diss.data(),
+                      scratch + kTermLanes * plan.capacity, plan.capacity};
+  std::fill(out.sums.begin() + static_cast<std::ptrdiff_t>(kTermLanes * lo),
+            out.sums.begin() + static_cast<std::ptrdiff_t>(kTermLanes * hi), 0.0);
+  for (const SweepPlan::Run& run : plan.halo[thread]) sweep_rows(k, run.begin, run.end, lo, hi, true);
+  sweep_rows(k, lo, hi, lo, hi, false);
+  // The walls come last in a row's sum, as in VerletList::terms().
+  std::fill(out.p_wall.begin() + static_cast<std::ptrdiff_t>(lo), out.p_wall.begin() + static_cast<std::ptrdiff_t>(hi),
+            0.0);
+  const std::span<const std::uint32_t> rows = wall_rows(vl, lo, hi);
+  const WallKernel walls = wall_kernel(ff, s, vl, w, dt, out);
+  wall_terms(walls, rows);
+  for (const std::uint32_t i : rows) lanes(out.sums.data() + kTermLanes * i) += lanes(walls.term + kTermLanes * i);
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

@@ -39,6 +39,22 @@ struct Walls {
   double lx, ly;
 };
 
+// How the threads share a fused sweep (sweep_forces), fixed for a list
+// build: thread t owns the rows and particles [cut[t], cut[t + 1]) and first
+// replays its halo, the runs of lower rows with partners it owns, for their
+// reactions onto its particles.
+struct SweepPlan {
+  static constexpr std::size_t kBlockSlots = 256;  // slots per block: forces in L1
+  struct Run {
+    std::uint32_t begin, end;
+  };
+  std::vector<std::size_t> cut;
+  std::vector<std::vector<Run>> halo;
+  std::vector<std::vector<double>> scratch;  // per thread: a block's forces, then its powers
+  std::size_t capacity = 0;                  // slots a scratch holds
+  std::int64_t builds = -1;                  // the list build planned for
+};
+
 // Outputs of the force kernel, reused from step to step.
 struct ForceBuffers {
   std::vector<double> ax, ay, az;  // a^n
@@ -67,6 +83,10 @@ struct ForceBuffers {
   // pair kernel, one whose rows hold at least row_sum_terms terms on average
   // sums row by row.
   double dense_share = 0.5, row_sum_terms = 8;
+  // A list whose touching slots are at least sweep_share of its slots takes
+  // the fused sweep (sweeps()), with the same results.
+  double sweep_share = 0.5;
+  SweepPlan sweep;
   void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;
@@ -86,6 +106,22 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
                    std::size_t begin, std::size_t end, ForceBuffers& out);
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out);
+
+// The fused sweep: forces F(r^n, u^n) as pair_forces and gather_forces give
+// them, bit for bit, in one pass over the slots. Rows go in ascending
+// blocks; a block's pair forces f (dense_slots) land in an L1 scratch, and
+// then, in slot order, +f adds to its row's sum and -f to its partner's.
+// So a particle's sum gathers the reactions of the lower rows (ascending),
+// then its own slots, then its walls: the order of VerletList::terms(). A
+// thread's particles [cut[t], cut[t + 1]) get the reactions from other
+// threads' rows by recomputing those rows (its halo), so no sum is written
+// by two threads and the order is the same for any thread count. Only the
+// move changes x and u, after all threads' sweeps. prepare_sweep runs once
+// (serial) before the threads' sweep_forces.
+bool sweeps(const VerletList& vl, const ForceBuffers& out);
+void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out);
+void sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                  std::size_t thread, ForceBuffers& out);
 
 // What thermo output reports about the configuration r^n.
 struct Contacts {

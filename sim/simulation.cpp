@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "cell_order.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
@@ -152,8 +154,12 @@ void Simulation::advance(bool measure) {
   }
   const Walls w = walls();
   update_list(w);
-  pair_forces(ff_, s_, verlet_, w, p_.run.dt, f_);
   const std::size_t n = s_.size();
+  if (sweeps(verlet_, f_)) {
+    sweep_step(w);
+    return;
+  }
+  pair_forces(ff_, s_, verlet_, w, p_.run.dt, f_);
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   // Per chunk of particles: their forces, then their move, while the chunk's
   // data is still in cache.
@@ -161,6 +167,28 @@ void Simulation::advance(bool measure) {
     gather_forces(ff_, s_, verlet_, w, p_.run.dt, begin, end, f_);
     return move_range(mover, begin, end);
   }));
+}
+
+// The fused sweep (forces.hpp) on fixed ranges, then each thread moves its
+// own particles once every thread's sweep is done (they read positions and
+// u of the others' particles).
+void Simulation::sweep_step(const Walls& w) {
+  const std::size_t n = s_.size();
+  const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
+  prepare_sweep(s_, verlet_, p_.run.dt, threads, f_);
+  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
+  bool stale = false;
+#pragma omp parallel num_threads(static_cast<int>(threads)) reduction(|| : stale)
+  {
+    // Each thread one part, unless the runtime gave fewer threads.
+    const auto first = static_cast<std::size_t>(omp_get_thread_num());
+    const auto stride = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t t = first; t < threads; t += stride) sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, f_);
+#pragma omp barrier
+    for (std::size_t t = first; t < threads; t += stride)
+      stale = move_range(mover, f_.sweep.cut[t], f_.sweep.cut[t + 1]) || stale;
+  }
+  finish_step(stale);
 }
 
 void Simulation::compute(bool measure) {

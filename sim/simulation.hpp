@@ -51,6 +51,9 @@ class Simulation {
     f_.dense_share = dense_share;
     f_.row_sum_terms = row_sum_terms;
   }
+  // Which lists take the fused sweep (ForceBuffers::sweep_share) for an
+  // unmeasured step; results do not depend on it.
+  void set_sweep_share(double share) { f_.sweep_share = share; }
   // Resuming: the Verlet list of the checkpointed run, from its reference positions.
   void restore_list(std::vector<double> x, std::vector<double> y, std::vector<double> z) {
     verlet_.build_from(std::move(x), std::move(y), std::move(z), box());
@@ -60,6 +63,7 @@ class Simulation {
  private:
   void update_list(const Walls& w);
   void finish_step(bool stale);
+  void sweep_step(const Walls& w);
   Params p_;
   ForceField ff_;
   Drive drive_;

@@ -1,6 +1,6 @@
 // The kernels of dense chunks (a plug: most slots near contact, many terms
-// per row) give the forces of the sparse path, bit for bit: the same
-// trajectory whichever chunks take them, on 1 and 2 threads.
+// per row) and the fused sweep give the forces of the sparse path, bit for
+// bit: the same trajectory whichever chunks take them, on 1 and 2 threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -10,7 +10,7 @@
 namespace granvdw {
 namespace {
 
-State run_plug(int threads, double dense_share, double row_sum_terms) {
+State run_plug(int threads, double dense_share, double row_sum_terms, double sweep_share = 2.0) {
   Config c;
   c.box.lx = 40;
   c.box.ly = 10;
@@ -22,6 +22,7 @@ State run_plug(int threads, double dense_share, double row_sum_terms) {
   omp_set_num_threads(threads);
   Simulation sim(c, make_initial_state(c, p).state);
   sim.set_dense_kernels(dense_share, row_sum_terms);
+  sim.set_sweep_share(sweep_share);
   for (int n = 0; n < 600; ++n) sim.advance(n % 100 == 0);
   EXPECT_GT(sim.thermo().pair_contacts, 1000);
   return sim.state();
@@ -39,6 +40,15 @@ TEST(DenseKernels, GiveTheSparsePathsTrajectory) {
   omp_set_num_threads(omp_get_num_procs());
   expect_identical(sparse, dense);
   expect_identical(sparse, chosen);
+}
+
+TEST(DenseKernels, TheSweepGivesTheSparsePathsTrajectory) {
+  const State sparse = run_plug(1, 2.0, 1e9), swept = run_plug(1, 2.0, 1e9, 0.0);
+  const State halves = run_plug(2, 2.0, 1e9, 0.0), thirds = run_plug(3, 2.0, 1e9, 0.0);
+  omp_set_num_threads(omp_get_num_procs());
+  expect_identical(sparse, swept);
+  expect_identical(sparse, halves);
+  expect_identical(sparse, thirds);
 }
 
 }  // namespace
