@@ -338,6 +338,7 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
   const NeighborList& pairs = vl.pairs();
   const std::size_t slots = pairs.index.size();
   out.resize(n, slots);
+  out.sweep.cleared = false;  // gather_forces writes the sums
   double* action = out.terms.data();
   const SlotKernel kernel = slot_kernel(ff, s, vl, w, action);
   predict_velocities(s, dt, out);
@@ -434,7 +435,7 @@ Lanes& lanes(double* p) { return *reinterpret_cast<Lanes*>(p); }  // vector type
 // Own rows [i0, i1), whose slots are in the scratch: each slot's force adds
 // to its row's sum and is taken from its partner's, if the thread owns that
 // (j < hi); the row's dashpot power from 0 in slot order, as pair_forces.
-void scatter_rows(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t hi) {
+GRANVDW_CLONES void scatter_rows(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t hi) {
   const std::uint32_t q0 = k.off[i0];
   double* force = k.slots.action;
   for (std::size_t i = i0; i < i1; ++i) {
@@ -454,7 +455,8 @@ void scatter_rows(const SweepKernel& k, std::size_t i0, std::size_t i1, std::siz
 
 // Halo rows [i0, i1) (another thread's): only their reactions onto the
 // thread's particles [lo, hi).
-void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t lo, std::size_t hi) {
+GRANVDW_CLONES void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t lo,
+                                 std::size_t hi) {
   const std::uint32_t q0 = k.off[i0];
   double* force = k.slots.action;
   for (std::uint32_t q = q0; q < k.off[i1]; ++q) {
@@ -463,20 +465,60 @@ void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::siz
   }
 }
 
-// Rows [begin, end) in ascending blocks that fill the scratch: the thread's
-// own rows, or (halo) lower rows whose reactions it needs.
-void sweep_rows(const SweepKernel& k, std::size_t begin, std::size_t end, std::size_t lo, std::size_t hi,
-                bool halo) {
+// Sums and wall powers of particles [a, b) back to zero, for the next sweep.
+void clear_moved(double* sums, double* p_wall, std::size_t a, std::size_t b) {
+  std::fill(sums + kTermLanes * a, sums + kTermLanes * b, 0.0);
+  std::fill(p_wall + a, p_wall + b, 0.0);
+}
+
+// Moves particles [a, b), then clears what the move read of them while it
+// is in cache (SweepPlan::cleared).
+bool move_and_clear(const SweepMove& move, double* sums, double* p_wall, std::size_t a, std::size_t b) {
+  const bool stale = move(a, b);
+  clear_moved(sums, p_wall, a, b);
+  return stale;
+}
+
+// The last row of the block from i0 that fits the scratch (at least one row).
+std::size_t block_end(const SweepKernel& k, std::size_t i0, std::size_t end) {
+  std::size_t i1 = i0 + 1;
+  while (i1 < end && k.off[i1 + 1] - k.off[i0] <= k.capacity) ++i1;
+  return i1;
+}
+
+// Halo rows [begin, end), in ascending blocks that fill the scratch.
+void sweep_halo(const SweepKernel& k, std::size_t begin, std::size_t end, std::size_t lo, std::size_t hi) {
   for (std::size_t i0 = begin; i0 < end;) {
-    std::size_t i1 = i0 + 1;
-    while (i1 < end && k.off[i1 + 1] - k.off[i0] <= k.capacity) ++i1;
+    const std::size_t i1 = block_end(k, i0, end);
     dense_slots(k.slots, k.contacts, k.near, k.power, k.off[i0], k.off[i1]);
-    if (halo)
-      scatter_halo(k, i0, i1, lo, hi);
-    else
-      scatter_rows(k, i0, i1, hi);
+    scatter_halo(k, i0, i1, lo, hi);
     i0 = i1;
   }
+}
+
+// The thread's own rows [lo, hi) in ascending blocks. After a block its rows'
+// sums lack only their walls (reactions come from lower rows), which follow;
+// then the block's particles within `inner` move (no later row and no other
+// thread reads them). Returns whether a moved particle left its list reach.
+bool sweep_own(const SweepKernel& k, const WallKernel& walls, std::span<const std::uint32_t> wall_list,
+               std::size_t lo, std::size_t hi, SweepPlan::Run inner, const SweepMove& move) {
+  bool stale = false;
+  const std::uint32_t* wall = wall_list.data();
+  const std::uint32_t* const walls_end = wall + wall_list.size();
+  for (std::size_t i0 = lo; i0 < hi;) {
+    const std::size_t i1 = block_end(k, i0, hi);
+    dense_slots(k.slots, k.contacts, k.near, k.power, k.off[i0], k.off[i1]);
+    scatter_rows(k, i0, i1, hi);
+    const std::uint32_t* const first = wall;
+    while (wall != walls_end && *wall < i1) ++wall;
+    wall_terms(walls, {first, wall});
+    for (const std::uint32_t* i = first; i != wall; ++i)
+      lanes(k.sums + kTermLanes * *i) += lanes(walls.term + kTermLanes * *i);
+    const std::size_t a = std::max<std::size_t>(i0, inner.begin), b = std::min<std::size_t>(i1, inner.end);
+    if (a < b) stale = move_and_clear(move, k.sums, walls.p_wall, a, b) || stale;
+    i0 = i1;
+  }
+  return stale;
 }
 
 // Rows closer than this in index join one halo run (computing a row
@@ -496,6 +538,44 @@ void plan_halo(const NeighborList& pairs, std::size_t lo, std::size_t hi, std::v
       halo.back().end = row + 1;
     else
       halo.push_back({row, row + 1});
+  }
+}
+
+// Marks the particles whose positions or u another thread reads in its
+// sweep: those of its halo rows and their partners, and the partners of its
+// own rows beyond its range.
+std::vector<std::uint8_t> shared_particles(const NeighborList& pairs, const SweepPlan& plan) {
+  const std::size_t n = pairs.offset.size() - 1;
+  std::vector<std::uint8_t> shared(n, 0);
+  for (std::size_t u = 0; u + 1 < plan.cut.size(); ++u) {
+    const std::size_t lo = plan.cut[u], hi = plan.cut[u + 1];
+    for (const SweepPlan::Run& run : plan.halo[u])
+      for (std::size_t i = run.begin; i < run.end; ++i) {
+        shared[i] = 1;
+        for (std::uint32_t q = pairs.offset[i]; q < pairs.offset[i + 1]; ++q)
+          shared[pairs.index[q]] |= static_cast<std::uint8_t>(pairs.index[q] < lo || pairs.index[q] >= hi);
+      }
+    for (std::uint32_t q = pairs.offset[lo]; q < pairs.offset[hi]; ++q)
+      shared[pairs.index[q]] |= static_cast<std::uint8_t>(pairs.index[q] >= hi);
+  }
+  return shared;
+}
+
+// Each thread's longest run of particles no other thread reads: they may
+// move during the sweep.
+void plan_inner(const NeighborList& pairs, SweepPlan& plan) {
+  const std::vector<std::uint8_t> shared = shared_particles(pairs, plan);
+  const std::size_t threads = plan.cut.size() - 1;
+  plan.inner.assign(threads, {0, 0});
+  for (std::size_t t = 0; t < threads; ++t) {
+    SweepPlan::Run& best = plan.inner[t];
+    best = {static_cast<std::uint32_t>(plan.cut[t]), static_cast<std::uint32_t>(plan.cut[t])};
+    for (std::size_t i = plan.cut[t]; i < plan.cut[t + 1];) {
+      std::size_t e = i;
+      while (e < plan.cut[t + 1] && !shared[e]) ++e;
+      if (e - i > best.end - best.begin) best = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(e)};
+      i = e + 1;
+    }
   }
 }
 
@@ -520,6 +600,7 @@ void plan_sweep(const VerletList& vl, std::size_t threads, SweepPlan& plan) {
     plan_halo(pairs, plan.cut[k], plan.cut[k + 1], plan.halo[k]);
     plan.scratch[k].resize((kTermLanes + 1) * capacity);
   }
+  plan_inner(pairs, plan);
   plan.capacity = capacity;
   plan.builds = vl.builds();
 }
@@ -537,25 +618,26 @@ void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t 
   if (out.sweep.builds != vl.builds() || out.sweep.cut.size() != threads + 1) plan_sweep(vl, threads, out.sweep);
 }
 
-void sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
-                  std::size_t thread, ForceBuffers& out) {
+bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                  std::size_t thread, const SweepMove& move, ForceBuffers& out) {
   const SweepPlan& plan = out.sweep;
   const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
   double* scratch = out.sweep.scratch[thread].data();
   const SweepKernel k{slot_kernel(ff, s, vl, w, scratch), contact_kernel(ff, s, w, dt, out), ff.near,
                       vl.pairs().offset.data(), vl.pairs().index.data(), out.sums.data(), out.p_diss.data(),
                       scratch + kTermLanes * plan.capacity, plan.capacity};
-  std::fill(out.sums.begin() + static_cast<std::ptrdiff_t>(kTermLanes * lo),
-            out.sums.begin() + static_cast<std::ptrdiff_t>(kTermLanes * hi), 0.0);
-  for (const SweepPlan::Run& run : plan.halo[thread]) sweep_rows(k, run.begin, run.end, lo, hi, true);
-  sweep_rows(k, lo, hi, lo, hi, false);
-  // The walls come last in a row's sum, as in VerletList::terms().
-  std::fill(out.p_wall.begin() + static_cast<std::ptrdiff_t>(lo), out.p_wall.begin() + static_cast<std::ptrdiff_t>(hi),
-            0.0);
-  const std::span<const std::uint32_t> rows = wall_rows(vl, lo, hi);
-  const WallKernel walls = wall_kernel(ff, s, vl, w, dt, out);
-  wall_terms(walls, rows);
-  for (const std::uint32_t i : rows) lanes(out.sums.data() + kTermLanes * i) += lanes(walls.term + kTermLanes * i);
+  if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
+  for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
+  return sweep_own(k, wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, lo, hi), lo, hi, plan.inner[thread], move);
+}
+
+bool sweep_move_rest(std::size_t thread, const SweepMove& move, ForceBuffers& out) {
+  const SweepPlan& plan = out.sweep;
+  const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
+  const SweepPlan::Run inner = plan.inner[thread];
+  const bool front = lo < inner.begin && move_and_clear(move, out.sums.data(), out.p_wall.data(), lo, inner.begin);
+  const bool back = inner.end < hi && move_and_clear(move, out.sums.data(), out.p_wall.data(), inner.end, hi);
+  return front || back;
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

@@ -44,15 +44,19 @@ struct Walls {
 // replays its halo, the runs of lower rows with partners it owns, for their
 // reactions onto its particles.
 struct SweepPlan {
-  static constexpr std::size_t kBlockSlots = 256;  // slots per block: forces in L1
+  static constexpr std::size_t kBlockSlots = 512;  // slots per block: forces in L1
   struct Run {
     std::uint32_t begin, end;
   };
   std::vector<std::size_t> cut;
   std::vector<std::vector<Run>> halo;
+  std::vector<Run> inner;  // per thread: particles no other thread reads, moved during the sweep
   std::vector<std::vector<double>> scratch;  // per thread: a block's forces, then its powers
   std::size_t capacity = 0;                  // slots a scratch holds
   std::int64_t builds = -1;                  // the list build planned for
+  // Whether the force sums and wall powers are all zero, as a sweep leaves
+  // them (its moves clear what they read), so the next need not.
+  bool cleared = false;
 };
 
 // Outputs of the force kernel, reused from step to step.
@@ -115,13 +119,22 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
 // then its own slots, then its walls: the order of VerletList::terms(). A
 // thread's particles [cut[t], cut[t + 1]) get the reactions from other
 // threads' rows by recomputing those rows (its halo), so no sum is written
-// by two threads and the order is the same for any thread count. Only the
-// move changes x and u, after all threads' sweeps. prepare_sweep runs once
-// (serial) before the threads' sweep_forces.
+// by two threads and the order is the same for any thread count. The move
+// (x, v and u of a particle) runs during the sweep for a thread's inner
+// particles, whose data no later row and no other thread reads, and for the
+// rest (sweep_move_rest) once every thread's sweep is done. prepare_sweep
+// runs once (serial) before the threads' sweep_forces. Both return whether
+// a moved particle left its list reach.
+struct SweepMove {  // moves particles [begin, end)
+  bool (*run)(const void* kernel, std::size_t begin, std::size_t end);
+  const void* kernel;
+  bool operator()(std::size_t begin, std::size_t end) const { return run(kernel, begin, end); }
+};
 bool sweeps(const VerletList& vl, const ForceBuffers& out);
 void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out);
-void sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
-                  std::size_t thread, ForceBuffers& out);
+bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                  std::size_t thread, const SweepMove& move, ForceBuffers& out);
+bool sweep_move_rest(std::size_t thread, const SweepMove& move, ForceBuffers& out);
 
 // What thermo output reports about the configuration r^n.
 struct Contacts {

@@ -169,25 +169,30 @@ void Simulation::advance(bool measure) {
   }));
 }
 
-// The fused sweep (forces.hpp) on fixed ranges, then each thread moves its
-// own particles once every thread's sweep is done (they read positions and
-// u of the others' particles).
+// The fused sweep (forces.hpp) on fixed ranges; each thread moves its inner
+// particles as the sweep passes them, the rest once every thread's sweep is
+// done (other threads read their positions and u).
 void Simulation::sweep_step(const Walls& w) {
   const std::size_t n = s_.size();
   const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
   prepare_sweep(s_, verlet_, p_.run.dt, threads, f_);
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
+  const SweepMove move{[](const void* k, std::size_t begin, std::size_t end) {
+                         return move_range(*static_cast<const MoveKernel*>(k), begin, end);
+                       },
+                       &mover};
   bool stale = false;
 #pragma omp parallel num_threads(static_cast<int>(threads)) reduction(|| : stale)
   {
     // Each thread one part, unless the runtime gave fewer threads.
     const auto first = static_cast<std::size_t>(omp_get_thread_num());
     const auto stride = static_cast<std::size_t>(omp_get_num_threads());
-    for (std::size_t t = first; t < threads; t += stride) sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, f_);
-#pragma omp barrier
     for (std::size_t t = first; t < threads; t += stride)
-      stale = move_range(mover, f_.sweep.cut[t], f_.sweep.cut[t + 1]) || stale;
+      stale = sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, move, f_) || stale;
+#pragma omp barrier
+    for (std::size_t t = first; t < threads; t += stride) stale = sweep_move_rest(t, move, f_) || stale;
   }
+  f_.sweep.cleared = true;
   finish_step(stale);
 }
 
