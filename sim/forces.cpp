@@ -1,6 +1,8 @@
 #include "forces.hpp"
 #include "granvdw/parallel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -579,19 +581,30 @@ void plan_inner(const NeighborList& pairs, SweepPlan& plan) {
   }
 }
 
-// Cuts the rows into ranges of equal work (slots, plus a share for a row's
-// own cost), then the halos and scratch of each.
+// The work of rows [0, i): their slots, plus a share for a row's own cost.
+std::size_t work_below(const NeighborList& pairs, std::size_t i) {
+  constexpr std::size_t kRowWork = 2;
+  return pairs.offset[i] + kRowWork * i;
+}
+
+// Cuts the rows into ranges whose work is in proportion to the threads'
+// speeds (equal at first), then plans the halos, inner runs and scratch.
 void plan_sweep(const VerletList& vl, std::size_t threads, SweepPlan& plan) {
   const NeighborList& pairs = vl.pairs();
   const std::size_t n = pairs.offset.size() - 1;
-  constexpr std::size_t kRowWork = 2;
-  const std::size_t total = pairs.offset[n] + kRowWork * n;
+  if (plan.speed.size() != threads) plan.speed.assign(threads, 0.0);
+  if (plan.seconds.size() != threads) plan.seconds.assign(threads, 0.0);
+  const bool learnt = std::all_of(plan.speed.begin(), plan.speed.end(), [](double v) { return v > 0; });
+  std::vector<double> share(threads + 1, 0.0);
+  for (std::size_t t = 0; t < threads; ++t) share[t + 1] = share[t] + (learnt ? plan.speed[t] : 1.0);
+  const auto total = static_cast<double>(work_below(pairs, n));
   plan.cut.assign(threads + 1, n);
   plan.cut[0] = 0;
   std::size_t widest = 0, t = 1;
   for (std::size_t i = 0; i < n; ++i) {
     widest = std::max<std::size_t>(widest, pairs.offset[i + 1] - pairs.offset[i]);
-    for (; t < threads && pairs.offset[i] + kRowWork * i >= total * t / threads; ++t) plan.cut[t] = i;
+    for (; t < threads && static_cast<double>(work_below(pairs, i)) >= total * share[t] / share[threads]; ++t)
+      plan.cut[t] = i;
   }
   plan.halo.resize(threads);
   plan.scratch.resize(threads);
@@ -605,6 +618,19 @@ void plan_sweep(const VerletList& vl, std::size_t threads, SweepPlan& plan) {
   plan.builds = vl.builds();
 }
 
+// Each thread's speed (work per second of its last sweep), averaged over
+// the last ten steps or so, as ThreadRanges does: the next plan cuts by it.
+void learn_speeds(const NeighborList& pairs, SweepPlan& plan) {
+  if (plan.cut.size() != plan.speed.size() + 1 || pairs.offset.size() <= plan.cut.back()) return;
+  for (std::size_t t = 0; t < plan.speed.size(); ++t) {
+    const auto work = static_cast<double>(work_below(pairs, plan.cut[t + 1]) - work_below(pairs, plan.cut[t]));
+    if (!(plan.seconds[t] > 0) || !(work > 0)) return;  // nothing to learn from
+    const double speed = work / plan.seconds[t];
+    plan.speed[t] = plan.speed[t] > 0 ? 0.9 * plan.speed[t] + 0.1 * speed : speed;
+    plan.seconds[t] = 0;
+  }
+}
+
 }  // namespace
 
 bool sweeps(const VerletList& vl, const ForceBuffers& out) {
@@ -614,12 +640,14 @@ bool sweeps(const VerletList& vl, const ForceBuffers& out) {
 
 void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out) {
   out.resize(s.size(), vl.pairs().index.size());
+  learn_speeds(vl.pairs(), out.sweep);
   predict_velocities(s, dt, out);
   if (out.sweep.builds != vl.builds() || out.sweep.cut.size() != threads + 1) plan_sweep(vl, threads, out.sweep);
 }
 
 bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                   std::size_t thread, const SweepMove& move, ForceBuffers& out) {
+  const double start = omp_get_wtime();
   const SweepPlan& plan = out.sweep;
   const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
   double* scratch = out.sweep.scratch[thread].data();
@@ -628,7 +656,10 @@ bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, co
                       scratch + kTermLanes * plan.capacity, plan.capacity};
   if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
   for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
-  return sweep_own(k, wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, lo, hi), lo, hi, plan.inner[thread], move);
+  const bool stale =
+      sweep_own(k, wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, lo, hi), lo, hi, plan.inner[thread], move);
+  out.sweep.seconds[thread] = omp_get_wtime() - start;
+  return stale;
 }
 
 bool sweep_move_rest(std::size_t thread, const SweepMove& move, ForceBuffers& out) {

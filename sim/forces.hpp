@@ -40,7 +40,7 @@ struct Walls {
 };
 
 // How the threads share a fused sweep (sweep_forces), fixed for a list
-// build: thread t owns the rows and particles [cut[t], cut[t + 1]) and first
+// build (cut by the threads' measured speeds): thread t owns the rows and particles [cut[t], cut[t + 1]) and first
 // replays its halo, the runs of lower rows with partners it owns, for their
 // reactions onto its particles.
 struct SweepPlan {
@@ -51,6 +51,9 @@ struct SweepPlan {
   std::vector<std::size_t> cut;
   std::vector<std::vector<Run>> halo;
   std::vector<Run> inner;  // per thread: particles no other thread reads, moved during the sweep
+  // Per thread: the time of its last sweep, its speed (work per second,
+  // averaged). The cuts follow the speeds; the results do not depend on them.
+  std::vector<double> seconds, speed;
   std::vector<std::vector<double>> scratch;  // per thread: a block's forces, then its powers
   std::size_t capacity = 0;                  // slots a scratch holds
   std::int64_t builds = -1;                  // the list build planned for
