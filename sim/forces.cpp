@@ -292,22 +292,41 @@ void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
 namespace {
 
 SlotKernel slot_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double* action) {
-  return {s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), vl.pairs().index.data(), w.lx, w.ly,
-          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
+  return {s.x.data(),
+          s.y.data(),
+          s.z.data(),
+          vl.owner().data(),
+          vl.pairs().index.data(),
+          w.lx,
+          w.ly,
+          ff.r_cut * ff.r_cut,
+          ff.d,
+          ff.vdw.uniform(),
+          action};
 }
 
-ContactKernel contact_kernel(const ForceField& ff, const State& s, const Walls& w, double dt,
-                             const ForceBuffers& out) {
-  return {s.x.data(), s.y.data(), s.z.data(), out.ux.data(), out.uy.data(), out.uz.data(),
-          w.lx,       w.ly,       ff.d,       ff.contact.k,  ff.contact.mu_pair, dt,
-          ff.vdw.uniform()};
+ContactKernel contact_kernel(const ForceField& ff, const State& s, const Walls& w, double dt, const ForceBuffers& out) {
+  return {s.x.data(),   s.y.data(),         s.z.data(), out.ux.data(),   out.uy.data(), out.uz.data(), w.lx, w.ly, ff.d,
+          ff.contact.k, ff.contact.mu_pair, dt,         ff.vdw.uniform()};
 }
 
 WallKernel wall_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                        ForceBuffers& out) {
-  return {s.z.data(), s.vz.data(), s.az.data(), out.terms.data() + kTermLanes * vl.pairs().index.size(),
-          out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.contact.k,
-          ff.contact.mu_wall, ff.near, 0.5 * dt, dt};
+  return {s.z.data(),
+          s.vz.data(),
+          s.az.data(),
+          out.terms.data() + kTermLanes * vl.pairs().index.size(),
+          out.p_diss.data(),
+          out.p_wall.data(),
+          w.zlo,
+          w.zhi,
+          0.5 * ff.d,
+          w.velocity,
+          ff.contact.k,
+          ff.contact.mu_wall,
+          ff.near,
+          0.5 * dt,
+          dt};
 }
 
 // The list's rows that hold a wall term, within [begin, end).
@@ -457,8 +476,7 @@ GRANVDW_CLONES void scatter_rows(const SweepKernel& k, std::size_t i0, std::size
 
 // Halo rows [i0, i1) (another thread's): only their reactions onto the
 // thread's particles [lo, hi).
-GRANVDW_CLONES void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t lo,
-                                 std::size_t hi) {
+GRANVDW_CLONES void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t lo, std::size_t hi) {
   const std::uint32_t q0 = k.off[i0];
   double* force = k.slots.action;
   for (std::uint32_t q = q0; q < k.off[i1]; ++q) {
@@ -502,8 +520,8 @@ void sweep_halo(const SweepKernel& k, std::size_t begin, std::size_t end, std::s
 // sums lack only their walls (reactions come from lower rows), which follow;
 // then the block's particles within `inner` move (no later row and no other
 // thread reads them). Returns whether a moved particle left its list reach.
-bool sweep_own(const SweepKernel& k, const WallKernel& walls, std::span<const std::uint32_t> wall_list,
-               std::size_t lo, std::size_t hi, SweepPlan::Run inner, const SweepMove& move) {
+bool sweep_own(const SweepKernel& k, const WallKernel& walls, std::span<const std::uint32_t> wall_list, std::size_t lo,
+               std::size_t hi, SweepPlan::Run inner, const SweepMove& move) {
   bool stale = false;
   const std::uint32_t* wall = wall_list.data();
   const std::uint32_t* const walls_end = wall + wall_list.size();
@@ -651,9 +669,15 @@ bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, co
   const SweepPlan& plan = out.sweep;
   const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
   double* scratch = out.sweep.scratch[thread].data();
-  const SweepKernel k{slot_kernel(ff, s, vl, w, scratch), contact_kernel(ff, s, w, dt, out), ff.near,
-                      vl.pairs().offset.data(), vl.pairs().index.data(), out.sums.data(), out.p_diss.data(),
-                      scratch + kTermLanes * plan.capacity, plan.capacity};
+  const SweepKernel k{slot_kernel(ff, s, vl, w, scratch),
+                      contact_kernel(ff, s, w, dt, out),
+                      ff.near,
+                      vl.pairs().offset.data(),
+                      vl.pairs().index.data(),
+                      out.sums.data(),
+                      out.p_diss.data(),
+                      scratch + kTermLanes * plan.capacity,
+                      plan.capacity};
   if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
   for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
   const bool stale =

@@ -67,6 +67,11 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
   return stale != 0;
 }
 
+// move_range for the sweep, which knows its kernel only as a pointer.
+bool move_part(const void *kernel, std::size_t begin, std::size_t end) {
+  return move_range(*static_cast<const MoveKernel *>(kernel), begin, end);
+}
+
 MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Params& p, double g) {
   return {s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
           s.dissipated.data(), s.wall_work.data(), f.ax.data(), f.ay.data(), f.az.data(),
@@ -172,17 +177,15 @@ void Simulation::advance(bool measure) {
 // The fused sweep (forces.hpp) on fixed ranges; each thread moves its inner
 // particles as the sweep passes them, the rest once every thread's sweep is
 // done (other threads read their positions and u).
-void Simulation::sweep_step(const Walls& w) {
+void Simulation::sweep_step(const Walls &w) {
   const std::size_t n = s_.size();
   const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
   prepare_sweep(s_, verlet_, p_.run.dt, threads, f_);
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
-  const SweepMove move{[](const void* k, std::size_t begin, std::size_t end) {
-                         return move_range(*static_cast<const MoveKernel*>(k), begin, end);
-                       },
-                       &mover};
+  const SweepMove move{move_part, &mover};
+  const int team = static_cast<int>(threads);
   bool stale = false;
-#pragma omp parallel num_threads(static_cast<int>(threads)) reduction(|| : stale)
+#pragma omp parallel num_threads(team) reduction(|| : stale)
   {
     // Each thread one part, unless the runtime gave fewer threads.
     const auto first = static_cast<std::size_t>(omp_get_thread_num());
