@@ -426,10 +426,24 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
   running_sums(sums, from, to);
 }
 
-void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
-                           double g, double dt, ForceBuffers& out) {
-  pair_forces(ff, s, vl, w, dt, out);
+void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
+                           double dt, ForceBuffers& out) {
   const std::size_t n = s.size();
+  if (sweeps(vl, out)) {  // the sweep's order of additions, as the unmeasured steps
+    const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
+    prepare_sweep(s, vl, dt, threads, out);
+    const int team = static_cast<int>(threads);
+#pragma omp parallel num_threads(team)
+    for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < threads;
+         t += static_cast<std::size_t>(omp_get_num_threads())) {
+      sweep_forces(ff, s, vl, w, dt, t, SweepMove{}, out);
+      accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), out.sweep.cut[t],
+                    out.sweep.cut[t + 1]);
+    }
+    out.sweep.cleared = false;
+    return;
+  }
+  pair_forces(ff, s, vl, w, dt, out);
   out.gather_ranges.run(n, [&](std::size_t begin, std::size_t end) {
     gather_forces(ff, s, vl, w, dt, begin, end, out);
     accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
@@ -535,7 +549,7 @@ bool sweep_own(const SweepKernel& k, const WallKernel& walls, std::span<const st
     for (const std::uint32_t* i = first; i != wall; ++i)
       lanes(k.sums + kTermLanes * *i) += lanes(walls.term + kTermLanes * *i);
     const std::size_t a = std::max<std::size_t>(i0, inner.begin), b = std::min<std::size_t>(i1, inner.end);
-    if (a < b) stale = move_and_clear(move, k.sums, walls.p_wall, a, b) || stale;
+    if (a < b && move.run != nullptr) stale = move_and_clear(move, k.sums, walls.p_wall, a, b) || stale;
     i0 = i1;
   }
   return stale;

@@ -91,7 +91,8 @@ struct ForceBuffers {
   // sums row by row.
   double dense_share = 0.5, row_sum_terms = 8;
   // A list whose touching slots are at least sweep_share of its slots takes
-  // the fused sweep (sweeps()), with the same results.
+  // the fused sweep (sweeps()) in every step, which rounds the sums of the
+  // forces otherwise.
   double sweep_share = 0.5;
   SweepPlan sweep;
   void resize(std::size_t n, std::size_t pairs);
@@ -106,7 +107,7 @@ inline constexpr std::size_t kTermLanes = 4;
 // particle the sum of its terms (ForceBuffers::sums), in the fixed order of
 // its row: the same sums for any thread count. A fused time step runs pass 2
 // together with the move, which forms a^n; compute_accelerations forms it
-// for a measured step.
+// for a measured step (with the sweep below where the list sweeps()).
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out);
 void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
@@ -114,13 +115,18 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out);
 
-// The fused sweep: forces F(r^n, u^n) as pair_forces and gather_forces give
-// them, bit for bit, in one pass over the slots. Rows go in ascending
-// blocks; a block's pair forces f (dense_slots) land in an L1 scratch, and
-// then, in slot order, +f adds to its row's sum and -f to its partner's.
-// So a particle's sum gathers the reactions of the lower rows (ascending),
-// then its own slots, then its walls: the order of VerletList::terms(). A
-// thread's particles [cut[t], cut[t + 1]) get the reactions from other
+// The fused sweep, for dense lists (a plug): forces F(r^n, u^n) from the
+// same pair forces as pair_forces, in one pass over the slots. Rows go in
+// ascending blocks; a block's pair forces f (dense_slots) land in an L1
+// scratch, and then, in slot order, +f adds to its row's sum and -f to its
+// partner's. So a particle's sum gathers the reactions of the lower rows
+// (ascending), then its own slots, then its walls: another order than
+// VerletList::terms() (own slots first), so sums differ from gather_forces's
+// by rounding. A list that sweeps() therefore takes the sweep in every step,
+// measured (compute_accelerations) or not, and the choice depends on the
+// list only, not on the threads: the trajectory depends on neither. Keeping
+// the sparse path's order keeps its speed (reactions first cost the gas and
+// cluster states ~5 %: docs/performance.md). A thread's particles [cut[t], cut[t + 1]) get the reactions from other
 // threads' rows by recomputing those rows (its halo), so no sum is written
 // by two threads and the order is the same for any thread count. The move
 // (x, v and u of a particle) runs during the sweep for a thread's inner
@@ -128,9 +134,9 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
 // rest (sweep_move_rest) once every thread's sweep is done. prepare_sweep
 // runs once (serial) before the threads' sweep_forces. Both return whether
 // a moved particle left its list reach.
-struct SweepMove {  // moves particles [begin, end)
-  bool (*run)(const void* kernel, std::size_t begin, std::size_t end);
-  const void* kernel;
+struct SweepMove {  // moves particles [begin, end); none without run (a measured step)
+  bool (*run)(const void* kernel, std::size_t begin, std::size_t end) = nullptr;
+  const void* kernel = nullptr;
   bool operator()(std::size_t begin, std::size_t end) const { return run(kernel, begin, end); }
 };
 bool sweeps(const VerletList& vl, const ForceBuffers& out);

@@ -51,8 +51,8 @@ class Simulation {
     f_.dense_share = dense_share;
     f_.row_sum_terms = row_sum_terms;
   }
-  // Which lists take the fused sweep (ForceBuffers::sweep_share) for an
-  // unmeasured step; results do not depend on it.
+  // Which lists take the fused sweep (ForceBuffers::sweep_share); it rounds
+  // the force sums otherwise, the same for any thread count.
   void set_sweep_share(double share) { f_.sweep_share = share; }
   // Resuming: the Verlet list of the checkpointed run, from its reference positions.
   void restore_list(std::vector<double> x, std::vector<double> y, std::vector<double> z) {

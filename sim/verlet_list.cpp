@@ -116,10 +116,10 @@ void VerletList::build_terms() {
       for (const auto& w : walls_of) wall_rows_.insert(wall_rows_.end(), w.begin(), w.end());
     }
     for (std::size_t i = a; i < b; ++i) {
-      place[i] = terms_.offset[i];
-      std::uint32_t e = terms_.offset[i] + incoming[i];
+      std::uint32_t e = terms_.offset[i];
       for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) terms_.index[e++] = q;
       if (wall[i]) terms_.index[e++] = pairs + static_cast<std::uint32_t>(i);
+      place[i] = e;
       std::fill(term_row_.begin() + terms_.offset[i], term_row_.begin() + terms_.offset[i + 1],
                 static_cast<std::uint32_t>(i));
     }

@@ -50,13 +50,11 @@ class VerletList {
   const std::vector<std::uint32_t>& owner() const { return owner_; }
   // Force terms, numbered for P pair slots and n particles: q < P is the
   // force of slot q on its first partner, P + i the walls' force on i. Row i
-  // lists i's terms in summation order: its slots as second partner
-  // (ascending, negated), its own slots, its walls (if they can reach it
-  // before the next build, or the row would be empty; else they are zero).
-  // That is the order in which an ascending sweep over the rows reaches them
-  // (forces.hpp), so the sweep and the sum of terms give the same forces.
-  // Each entry is a term number with the flags below, so that one flat loop
-  // sums all rows without a branch per row.
+  // lists i's terms in summation order: its own slots, its walls (if they can
+  // reach it before the next build, or the row would be empty; else they are
+  // zero), its slots as second partner (ascending, negated). Each entry is a term number with
+  // the flags below, so that one flat loop sums all rows without a branch
+  // per row.
   static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
   const NeighborList& terms() const { return terms_; }
   // Row i: its slots whose pair may come closer than `touch` before the next

@@ -107,18 +107,20 @@ struct Fast {
   Walls walls;
   ForceField ff;
 };
-Fast fast_forces(const Config& c, int threads) {
+// sweep_share: 0 takes the fused sweep, 2 the two passes (ForceBuffers).
+Fast fast_forces(const Config& c, int threads, double sweep_share) {
   omp_set_num_threads(threads);
   Simulation sim(c, dense_slab(c));
+  sim.set_sweep_share(sweep_share);
   sim.compute(false);
   omp_set_num_threads(omp_get_num_procs());
   const ForceBuffers& f = sim.forces();
   return {f.sums, f.p_diss, f.p_wall, sim.state(), sim.walls(), ForceField(sim.params())};
 }
 
-void compare_with_reference(VdwModel vdw) {
+void compare_with_reference(VdwModel vdw, double sweep_share) {
   const Config c = slab_config(vdw);
-  const Fast one = fast_forces(c, 1), two = fast_forces(c, 2);
+  const Fast one = fast_forces(c, 1, sweep_share), two = fast_forces(c, 2, sweep_share);
   const ReferenceForces ref = reference_forces(one.ff, one.state, one.walls, c.run.dt);
   const Coverage cov = coverage(one.ff, one.state, one.walls, c.run.dt);
   std::printf("%s: %d overlaps, %d pairs in the vdW range, %d partial open shares, %d wall contacts\n",
@@ -148,7 +150,7 @@ CLONE_TEST(GRANVDW_SUITE, ShiftedVdwSlabMatchesReference) {
 #elif defined(GRANVDW_CLONE_AVX2)
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
 #endif
-  compare_with_reference(VdwModel::shifted);
+  for (const double sweep_share : {0.0, 2.0}) compare_with_reference(VdwModel::shifted, sweep_share);
 }
 
 CLONE_TEST(GRANVDW_SUITE, OriginalVdwSlabMatchesReference) {
@@ -157,7 +159,7 @@ CLONE_TEST(GRANVDW_SUITE, OriginalVdwSlabMatchesReference) {
 #elif defined(GRANVDW_CLONE_AVX2)
   if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "this CPU has no AVX2";
 #endif
-  compare_with_reference(VdwModel::original);
+  for (const double sweep_share : {0.0, 2.0}) compare_with_reference(VdwModel::original, sweep_share);
 }
 
 }  // namespace
