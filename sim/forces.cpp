@@ -463,28 +463,33 @@ struct SweepKernel {
   const std::uint32_t *off, *partner;
   double *sums, *p_diss, *power;
   std::size_t capacity;
+  std::size_t n;  // particles
 };
 
 Lanes& lanes(double* p) { return *reinterpret_cast<Lanes*>(p); }  // vector types alias their elements
 
 // Own rows [i0, i1), whose slots are in the scratch: each slot's force adds
 // to its row's sum and is taken from its partner's, if the thread owns that
-// (j < hi); the row's dashpot power from 0 in slot order, as pair_forces.
+// (j < hi, always so for the last range: kAll); the row's dashpot power from
+// 0 in slot order, as pair_forces.
+template <bool kAll>
 GRANVDW_CLONES void scatter_rows(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t hi) {
   const std::uint32_t q0 = k.off[i0];
-  double* force = k.slots.action;
+  const std::uint32_t* __restrict off = k.off, * __restrict partner = k.partner;
+  const double* __restrict force = k.slots.action, * __restrict pw = k.power;
+  double* __restrict sums = k.sums, * __restrict p_diss = k.p_diss;
   for (std::size_t i = i0; i < i1; ++i) {
-    Lanes sum = lanes(k.sums + kTermLanes * i);
+    Lanes sum = lanes(sums + kTermLanes * i);
     double power = 0;
-    for (std::uint32_t q = k.off[i]; q < k.off[i + 1]; ++q) {
-      const Lanes f = lanes(force + kTermLanes * (q - q0));
+    for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) {
+      const Lanes f = *reinterpret_cast<const Lanes*>(force + kTermLanes * (q - q0));
       sum = sum + f;
-      power += k.power[q - q0];
-      const std::uint32_t j = k.partner[q];
-      if (j < hi) lanes(k.sums + kTermLanes * j) -= f;
+      power += pw[q - q0];
+      const std::uint32_t j = partner[q];
+      if (kAll || j < hi) lanes(sums + kTermLanes * j) -= f;
     }
-    lanes(k.sums + kTermLanes * i) = sum;
-    k.p_diss[i] = power;
+    lanes(sums + kTermLanes * i) = sum;
+    p_diss[i] = power;
   }
 }
 
@@ -539,10 +544,14 @@ bool sweep_own(const SweepKernel& k, const WallKernel& walls, std::span<const st
   bool stale = false;
   const std::uint32_t* wall = wall_list.data();
   const std::uint32_t* const walls_end = wall + wall_list.size();
+  const std::size_t n = k.n;
   for (std::size_t i0 = lo; i0 < hi;) {
     const std::size_t i1 = block_end(k, i0, hi);
     dense_slots(k.slots, k.contacts, k.near, k.power, k.off[i0], k.off[i1]);
-    scatter_rows(k, i0, i1, hi);
+    if (hi == n)
+      scatter_rows<true>(k, i0, i1, hi);
+    else
+      scatter_rows<false>(k, i0, i1, hi);
     const std::uint32_t* const first = wall;
     while (wall != walls_end && *wall < i1) ++wall;
     wall_terms(walls, {first, wall});
@@ -691,7 +700,8 @@ bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, co
                       out.sums.data(),
                       out.p_diss.data(),
                       scratch + kTermLanes * plan.capacity,
-                      plan.capacity};
+                      plan.capacity,
+                      s.size()};
   if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
   for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
   const bool stale =
