@@ -1,6 +1,8 @@
 #include "forces.hpp"
 #include "granvdw/parallel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -133,7 +135,8 @@ GRANVDW_CLONES void contact_slots(const ContactKernel& k, const NearList& list, 
 // operations as in those kernels, selected lane by lane, so the forces and
 // powers are theirs bit for bit: near = within r_cut and h < near (what
 // near_slots finds from vdw_slots's gaps), the vdW force alone elsewhere
-// within r_cut, zero beyond; the power is +0 where not near.
+// within r_cut, zero beyond; the power is +0 where not near. Slot q's term
+// goes to s.action[q - q0], like its power.
 GRANVDW_CLONES void dense_slots(const SlotKernel& s, const ContactKernel& k, double near_gap, double* power,
                                 std::size_t q0, std::size_t q1) {
   const double *__restrict x = k.x, *__restrict y = k.y, *__restrict z = k.z;
@@ -158,7 +161,7 @@ GRANVDW_CLONES void dense_slots(const SlotKernel& s, const ContactKernel& k, dou
     const double vn = (ux[j] - ux[i]) * nx + (uy[j] - uy[i]) * ny + (uz[j] - uz[i]) * nz;
     const double frac = contact_fraction(h, vn, dt);
     const double attract = vdw.force(h), fn = touch ? normal_force(h, vn, frac, stiff, mu, attract) : attract;
-    double* a = action + kTermLanes * q;
+    double* a = action + kTermLanes * (q - q0);
     a[0] = in ? fn * nx : 0.0;
     a[1] = in ? fn * ny : 0.0;
     a[2] = in ? fn * nz : 0.0;
@@ -286,28 +289,81 @@ void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
   for (auto* v : {&near_fx, &near_fy, &near_fz, &near_power}) v->resize(pairs);
 }
 
+namespace {
+
+SlotKernel slot_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double* action) {
+  return {s.x.data(),
+          s.y.data(),
+          s.z.data(),
+          vl.owner().data(),
+          vl.pairs().index.data(),
+          w.lx,
+          w.ly,
+          ff.r_cut * ff.r_cut,
+          ff.d,
+          ff.vdw.uniform(),
+          action};
+}
+
+ContactKernel contact_kernel(const ForceField& ff, const State& s, const Walls& w, double dt, const ForceBuffers& out) {
+  return {s.x.data(),   s.y.data(),         s.z.data(), out.ux.data(),   out.uy.data(), out.uz.data(), w.lx, w.ly, ff.d,
+          ff.contact.k, ff.contact.mu_pair, dt,         ff.vdw.uniform()};
+}
+
+WallKernel wall_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                       ForceBuffers& out) {
+  return {s.z.data(),
+          s.vz.data(),
+          s.az.data(),
+          out.terms.data() + kTermLanes * vl.pairs().index.size(),
+          out.p_diss.data(),
+          out.p_wall.data(),
+          w.zlo,
+          w.zhi,
+          0.5 * ff.d,
+          w.velocity,
+          ff.contact.k,
+          ff.contact.mu_wall,
+          ff.near,
+          0.5 * dt,
+          dt};
+}
+
+// The list's rows that hold a wall term, within [begin, end).
+std::span<const std::uint32_t> wall_rows(const VerletList& vl, std::size_t begin, std::size_t end) {
+  const std::vector<std::uint32_t>& reached = vl.wall_rows();
+  const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
+  return {first, std::lower_bound(first, reached.end(), end)};
+}
+
+// u^n from the state, after a rebuild (the particles reordered) or at the
+// start; otherwise the move has formed it.
+void predict_velocities(const State& s, double dt, ForceBuffers& out) {
+  if (out.predicted) return;
+  const std::size_t n = s.size();
+  const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static) if (n >= kMinParallel)
+  for (std::size_t i = 0; i < n; ++i) {
+    out.ux[i] = s.vx[i] + hdt * s.ax[i];
+    out.uy[i] = s.vy[i] + hdt * s.ay[i];
+    out.uz[i] = s.vz[i] + hdt * s.az[i];
+  }
+  out.predicted = true;
+}
+
+}  // namespace
+
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out) {
   const std::size_t n = s.size();
   const NeighborList& pairs = vl.pairs();
   const std::size_t slots = pairs.index.size();
   out.resize(n, slots);
+  out.sweep.cleared = false;  // gather_forces writes the sums
   double* action = out.terms.data();
-  const SlotKernel kernel{s.x.data(), s.y.data(), s.z.data(), vl.owner().data(), pairs.index.data(), w.lx, w.ly,
-                          ff.r_cut * ff.r_cut, ff.d, ff.vdw.uniform(), action};
-  if (!out.predicted) {  // after a rebuild (the particles reordered) or at the start
-    const double hdt = 0.5 * dt;
-#pragma omp parallel for schedule(static) if (n >= kMinParallel)
-    for (std::size_t i = 0; i < n; ++i) {
-      out.ux[i] = s.vx[i] + hdt * s.ax[i];
-      out.uy[i] = s.vy[i] + hdt * s.ay[i];
-      out.uz[i] = s.vz[i] + hdt * s.az[i];
-    }
-    out.predicted = true;
-  }
-  const ContactKernel contacts{s.x.data(), s.y.data(), s.z.data(), out.ux.data(), out.uy.data(), out.uz.data(),
-                               w.lx,       w.ly,       ff.d,       ff.contact.k,  ff.contact.mu_pair, dt,
-                               ff.vdw.uniform()};
+  const SlotKernel kernel = slot_kernel(ff, s, vl, w, action);
+  predict_velocities(s, dt, out);
+  const ContactKernel contacts = contact_kernel(ff, s, w, dt, out);
   const std::uint32_t* off = pairs.offset.data();
   const std::uint32_t* owner = vl.owner().data();
   const NeighborList& touching = vl.touching();
@@ -318,7 +374,9 @@ void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, con
     const auto touch = static_cast<double>(touching.offset[end] - touching.offset[begin]);
     if (touch >= out.dense_share * static_cast<double>(off[end] - off[begin])) {
       double* power = out.near_power.data() + off[begin];
-      dense_slots(kernel, contacts, ff.near, power, off[begin], off[end]);
+      SlotKernel chunk = kernel;
+      chunk.action = action + kTermLanes * off[begin];
+      dense_slots(chunk, contacts, ff.near, power, off[begin], off[end]);
       // Each row's powers in slot order from 0, as the sparse path adds its
       // near slots: the others add +0.
       for (std::size_t i = begin; i < end; ++i) {
@@ -352,13 +410,8 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
                    std::size_t begin, std::size_t end, ForceBuffers& out) {
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
-  const WallKernel walls{s.z.data(), s.vz.data(), s.az.data(), term + kTermLanes * vl.pairs().index.size(),
-                         out.p_diss.data(), out.p_wall.data(), w.zlo, w.zhi, 0.5 * ff.d, w.velocity, ff.contact.k,
-                         ff.contact.mu_wall, ff.near, 0.5 * dt, dt};
   std::fill(out.p_wall.begin() + begin, out.p_wall.begin() + end, 0.0);
-  const std::vector<std::uint32_t>& reached = vl.wall_rows();
-  const auto first = std::lower_bound(reached.begin(), reached.end(), begin);
-  wall_terms(walls, {first, std::lower_bound(first, reached.end(), end)});
+  wall_terms(wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, begin, end));
   const SumKernel sums{terms.index.data(), vl.term_row().data(), term, out.sums.data()};
   if (static_cast<double>(terms.offset[end] - terms.offset[begin]) >=
       out.row_sum_terms * static_cast<double>(end - begin)) {
@@ -373,15 +426,297 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
   running_sums(sums, from, to);
 }
 
-void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
-                           double g, double dt, ForceBuffers& out) {
-  pair_forces(ff, s, vl, w, dt, out);
+void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
+                           double dt, ForceBuffers& out) {
   const std::size_t n = s.size();
+  if (sweeps(vl, out)) {  // the sweep's order of additions, as the unmeasured steps
+    const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
+    prepare_sweep(s, vl, dt, threads, out);
+    const int team = static_cast<int>(threads);
+#pragma omp parallel num_threads(team)
+    for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < threads;
+         t += static_cast<std::size_t>(omp_get_num_threads())) {
+      sweep_forces(ff, s, vl, w, dt, t, SweepMove{}, out);
+      accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), out.sweep.cut[t],
+                    out.sweep.cut[t + 1]);
+    }
+    out.sweep.cleared = false;
+    return;
+  }
+  pair_forces(ff, s, vl, w, dt, out);
   out.gather_ranges.run(n, [&](std::size_t begin, std::size_t end) {
     gather_forces(ff, s, vl, w, dt, begin, end, out);
     accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), begin, end);
     return false;
   });
+}
+
+namespace {
+
+// What a thread's part of the sweep reads and writes: rows' slots go through
+// dense_slots into the scratch (force and power of up to `capacity` slots),
+// and from there into the force sums of the thread's particles.
+struct SweepKernel {
+  SlotKernel slots;  // action: the scratch's forces
+  ContactKernel contacts;
+  double near;
+  const std::uint32_t *off, *partner;
+  double *sums, *p_diss, *power;
+  std::size_t capacity;
+  std::size_t n;  // particles
+};
+
+Lanes& lanes(double* p) { return *reinterpret_cast<Lanes*>(p); }  // vector types alias their elements
+
+// Own rows [i0, i1), whose slots are in the scratch: each slot's force adds
+// to its row's sum and is taken from its partner's, if the thread owns that
+// (j < hi, always so for the last range: kAll); the row's dashpot power from
+// 0 in slot order, as pair_forces.
+template <bool kAll>
+GRANVDW_CLONES void scatter_rows(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t hi) {
+  const std::uint32_t q0 = k.off[i0];
+  const std::uint32_t* __restrict off = k.off, * __restrict partner = k.partner;
+  const double* __restrict force = k.slots.action, * __restrict pw = k.power;
+  double* __restrict sums = k.sums, * __restrict p_diss = k.p_diss;
+  for (std::size_t i = i0; i < i1; ++i) {
+    Lanes sum = lanes(sums + kTermLanes * i);
+    double power = 0;
+    for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) {
+      const Lanes f = *reinterpret_cast<const Lanes*>(force + kTermLanes * (q - q0));
+      sum = sum + f;
+      power += pw[q - q0];
+      const std::uint32_t j = partner[q];
+      if (kAll || j < hi) lanes(sums + kTermLanes * j) -= f;
+    }
+    lanes(sums + kTermLanes * i) = sum;
+    p_diss[i] = power;
+  }
+}
+
+// Halo rows [i0, i1) (another thread's): only their reactions onto the
+// thread's particles [lo, hi).
+GRANVDW_CLONES void scatter_halo(const SweepKernel& k, std::size_t i0, std::size_t i1, std::size_t lo, std::size_t hi) {
+  const std::uint32_t q0 = k.off[i0];
+  double* force = k.slots.action;
+  for (std::uint32_t q = q0; q < k.off[i1]; ++q) {
+    const std::uint32_t j = k.partner[q];
+    if (j >= lo && j < hi) lanes(k.sums + kTermLanes * j) -= lanes(force + kTermLanes * (q - q0));
+  }
+}
+
+// Sums and wall powers of particles [a, b) back to zero, for the next sweep.
+void clear_moved(double* sums, double* p_wall, std::size_t a, std::size_t b) {
+  std::fill(sums + kTermLanes * a, sums + kTermLanes * b, 0.0);
+  std::fill(p_wall + a, p_wall + b, 0.0);
+}
+
+// Moves particles [a, b), then clears what the move read of them while it
+// is in cache (SweepPlan::cleared).
+bool move_and_clear(const SweepMove& move, double* sums, double* p_wall, std::size_t a, std::size_t b) {
+  const bool stale = move(a, b);
+  clear_moved(sums, p_wall, a, b);
+  return stale;
+}
+
+// The last row of the block from i0 that fits the scratch (at least one row).
+std::size_t block_end(const SweepKernel& k, std::size_t i0, std::size_t end) {
+  std::size_t i1 = i0 + 1;
+  while (i1 < end && k.off[i1 + 1] - k.off[i0] <= k.capacity) ++i1;
+  return i1;
+}
+
+// Halo rows [begin, end), in ascending blocks that fill the scratch.
+void sweep_halo(const SweepKernel& k, std::size_t begin, std::size_t end, std::size_t lo, std::size_t hi) {
+  for (std::size_t i0 = begin; i0 < end;) {
+    const std::size_t i1 = block_end(k, i0, end);
+    dense_slots(k.slots, k.contacts, k.near, k.power, k.off[i0], k.off[i1]);
+    scatter_halo(k, i0, i1, lo, hi);
+    i0 = i1;
+  }
+}
+
+// The thread's own rows [lo, hi) in ascending blocks. After a block its rows'
+// sums lack only their walls (reactions come from lower rows), which follow;
+// then the block's particles within `inner` move (no later row and no other
+// thread reads them). Returns whether a moved particle left its list reach.
+bool sweep_own(const SweepKernel& k, const WallKernel& walls, std::span<const std::uint32_t> wall_list, std::size_t lo,
+               std::size_t hi, SweepPlan::Run inner, const SweepMove& move) {
+  bool stale = false;
+  const std::uint32_t* wall = wall_list.data();
+  const std::uint32_t* const walls_end = wall + wall_list.size();
+  const std::size_t n = k.n;
+  for (std::size_t i0 = lo; i0 < hi;) {
+    const std::size_t i1 = block_end(k, i0, hi);
+    dense_slots(k.slots, k.contacts, k.near, k.power, k.off[i0], k.off[i1]);
+    if (hi == n)
+      scatter_rows<true>(k, i0, i1, hi);
+    else
+      scatter_rows<false>(k, i0, i1, hi);
+    const std::uint32_t* const first = wall;
+    while (wall != walls_end && *wall < i1) ++wall;
+    wall_terms(walls, {first, wall});
+    for (const std::uint32_t* i = first; i != wall; ++i)
+      lanes(k.sums + kTermLanes * *i) += lanes(walls.term + kTermLanes * *i);
+    const std::size_t a = std::max<std::size_t>(i0, inner.begin), b = std::min<std::size_t>(i1, inner.end);
+    if (a < b && move.run != nullptr) stale = move_and_clear(move, k.sums, walls.p_wall, a, b) || stale;
+    i0 = i1;
+  }
+  return stale;
+}
+
+// Rows closer than this in index join one halo run (computing a row
+// without reactions for the thread costs less than a short vector loop).
+inline constexpr std::size_t kHaloGap = 8;
+
+// Thread t's halo: the runs of rows below its range with a partner in it.
+void plan_halo(const NeighborList& pairs, std::size_t lo, std::size_t hi, std::vector<SweepPlan::Run>& halo) {
+  halo.clear();
+  for (std::size_t i = 0; i < lo; ++i) {
+    bool reaches = false;
+    for (std::uint32_t q = pairs.offset[i]; q < pairs.offset[i + 1]; ++q)
+      reaches = reaches || (pairs.index[q] >= lo && pairs.index[q] < hi);
+    if (!reaches) continue;
+    const auto row = static_cast<std::uint32_t>(i);
+    if (!halo.empty() && row <= halo.back().end + kHaloGap)
+      halo.back().end = row + 1;
+    else
+      halo.push_back({row, row + 1});
+  }
+}
+
+// Marks the particles whose positions or u another thread reads in its
+// sweep: those of its halo rows and their partners, and the partners of its
+// own rows beyond its range.
+std::vector<std::uint8_t> shared_particles(const NeighborList& pairs, const SweepPlan& plan) {
+  const std::size_t n = pairs.offset.size() - 1;
+  std::vector<std::uint8_t> shared(n, 0);
+  for (std::size_t u = 0; u + 1 < plan.cut.size(); ++u) {
+    const std::size_t lo = plan.cut[u], hi = plan.cut[u + 1];
+    for (const SweepPlan::Run& run : plan.halo[u])
+      for (std::size_t i = run.begin; i < run.end; ++i) {
+        shared[i] = 1;
+        for (std::uint32_t q = pairs.offset[i]; q < pairs.offset[i + 1]; ++q)
+          shared[pairs.index[q]] |= static_cast<std::uint8_t>(pairs.index[q] < lo || pairs.index[q] >= hi);
+      }
+    for (std::uint32_t q = pairs.offset[lo]; q < pairs.offset[hi]; ++q)
+      shared[pairs.index[q]] |= static_cast<std::uint8_t>(pairs.index[q] >= hi);
+  }
+  return shared;
+}
+
+// Each thread's longest run of particles no other thread reads: they may
+// move during the sweep.
+void plan_inner(const NeighborList& pairs, SweepPlan& plan) {
+  const std::vector<std::uint8_t> shared = shared_particles(pairs, plan);
+  const std::size_t threads = plan.cut.size() - 1;
+  plan.inner.assign(threads, {0, 0});
+  for (std::size_t t = 0; t < threads; ++t) {
+    SweepPlan::Run& best = plan.inner[t];
+    best = {static_cast<std::uint32_t>(plan.cut[t]), static_cast<std::uint32_t>(plan.cut[t])};
+    for (std::size_t i = plan.cut[t]; i < plan.cut[t + 1];) {
+      std::size_t e = i;
+      while (e < plan.cut[t + 1] && !shared[e]) ++e;
+      if (e - i > best.end - best.begin) best = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(e)};
+      i = e + 1;
+    }
+  }
+}
+
+// The work of rows [0, i): their slots, plus a share for a row's own cost.
+std::size_t work_below(const NeighborList& pairs, std::size_t i) {
+  constexpr std::size_t kRowWork = 2;
+  return pairs.offset[i] + kRowWork * i;
+}
+
+// Cuts the rows into ranges whose work is in proportion to the threads'
+// speeds (equal at first), then plans the halos, inner runs and scratch.
+void plan_sweep(const VerletList& vl, std::size_t threads, SweepPlan& plan) {
+  const NeighborList& pairs = vl.pairs();
+  const std::size_t n = pairs.offset.size() - 1;
+  if (plan.speed.size() != threads) plan.speed.assign(threads, 0.0);
+  if (plan.seconds.size() != threads) plan.seconds.assign(threads, 0.0);
+  const bool learnt = std::all_of(plan.speed.begin(), plan.speed.end(), [](double v) { return v > 0; });
+  std::vector<double> share(threads + 1, 0.0);
+  for (std::size_t t = 0; t < threads; ++t) share[t + 1] = share[t] + (learnt ? plan.speed[t] : 1.0);
+  const auto total = static_cast<double>(work_below(pairs, n));
+  plan.cut.assign(threads + 1, n);
+  plan.cut[0] = 0;
+  std::size_t widest = 0, t = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    widest = std::max<std::size_t>(widest, pairs.offset[i + 1] - pairs.offset[i]);
+    for (; t < threads && static_cast<double>(work_below(pairs, i)) >= total * share[t] / share[threads]; ++t)
+      plan.cut[t] = i;
+  }
+  plan.halo.resize(threads);
+  plan.scratch.resize(threads);
+  const std::size_t capacity = std::max(SweepPlan::kBlockSlots, widest);
+  for (std::size_t k = 0; k < threads; ++k) {
+    plan_halo(pairs, plan.cut[k], plan.cut[k + 1], plan.halo[k]);
+    plan.scratch[k].resize((kTermLanes + 1) * capacity);
+  }
+  plan_inner(pairs, plan);
+  plan.capacity = capacity;
+  plan.builds = vl.builds();
+}
+
+// Each thread's speed (work per second of its last sweep), averaged over
+// the last ten steps or so, as ThreadRanges does: the next plan cuts by it.
+void learn_speeds(const NeighborList& pairs, SweepPlan& plan) {
+  if (plan.cut.size() != plan.speed.size() + 1 || pairs.offset.size() <= plan.cut.back()) return;
+  for (std::size_t t = 0; t < plan.speed.size(); ++t) {
+    const auto work = static_cast<double>(work_below(pairs, plan.cut[t + 1]) - work_below(pairs, plan.cut[t]));
+    if (!(plan.seconds[t] > 0) || !(work > 0)) return;  // nothing to learn from
+    const double speed = work / plan.seconds[t];
+    plan.speed[t] = plan.speed[t] > 0 ? 0.9 * plan.speed[t] + 0.1 * speed : speed;
+    plan.seconds[t] = 0;
+  }
+}
+
+}  // namespace
+
+bool sweeps(const VerletList& vl, const ForceBuffers& out) {
+  return static_cast<double>(vl.touching().index.size()) >=
+         out.sweep_share * static_cast<double>(vl.pairs().index.size());
+}
+
+void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out) {
+  out.resize(s.size(), vl.pairs().index.size());
+  learn_speeds(vl.pairs(), out.sweep);
+  predict_velocities(s, dt, out);
+  if (out.sweep.builds != vl.builds() || out.sweep.cut.size() != threads + 1) plan_sweep(vl, threads, out.sweep);
+}
+
+bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                  std::size_t thread, const SweepMove& move, ForceBuffers& out) {
+  const double start = omp_get_wtime();
+  const SweepPlan& plan = out.sweep;
+  const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
+  double* scratch = out.sweep.scratch[thread].data();
+  const SweepKernel k{slot_kernel(ff, s, vl, w, scratch),
+                      contact_kernel(ff, s, w, dt, out),
+                      ff.near,
+                      vl.pairs().offset.data(),
+                      vl.pairs().index.data(),
+                      out.sums.data(),
+                      out.p_diss.data(),
+                      scratch + kTermLanes * plan.capacity,
+                      plan.capacity,
+                      s.size()};
+  if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
+  for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
+  const bool stale =
+      sweep_own(k, wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, lo, hi), lo, hi, plan.inner[thread], move);
+  out.sweep.seconds[thread] = omp_get_wtime() - start;
+  return stale;
+}
+
+bool sweep_move_rest(std::size_t thread, const SweepMove& move, ForceBuffers& out) {
+  const SweepPlan& plan = out.sweep;
+  const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
+  const SweepPlan::Run inner = plan.inner[thread];
+  const bool front = lo < inner.begin && move_and_clear(move, out.sums.data(), out.p_wall.data(), lo, inner.begin);
+  const bool back = inner.end < hi && move_and_clear(move, out.sums.data(), out.p_wall.data(), inner.end, hi);
+  return front || back;
 }
 
 Contacts measure_contacts(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w) {

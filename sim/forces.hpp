@@ -39,6 +39,29 @@ struct Walls {
   double lx, ly;
 };
 
+// How the threads share a fused sweep (sweep_forces), fixed for a list
+// build (cut by the threads' measured speeds): thread t owns the rows and particles [cut[t], cut[t + 1]) and first
+// replays its halo, the runs of lower rows with partners it owns, for their
+// reactions onto its particles.
+struct SweepPlan {
+  static constexpr std::size_t kBlockSlots = 512;  // slots per block: forces in L1
+  struct Run {
+    std::uint32_t begin, end;
+  };
+  std::vector<std::size_t> cut;
+  std::vector<std::vector<Run>> halo;
+  std::vector<Run> inner;  // per thread: particles no other thread reads, moved during the sweep
+  // Per thread: the time of its last sweep, its speed (work per second,
+  // averaged). The cuts follow the speeds; the results do not depend on them.
+  std::vector<double> seconds, speed;
+  std::vector<std::vector<double>> scratch;  // per thread: a block's forces, then its powers
+  std::size_t capacity = 0;                  // slots a scratch holds
+  std::int64_t builds = -1;                  // the list build planned for
+  // Whether the force sums and wall powers are all zero, as a sweep leaves
+  // them (its moves clear what they read), so the next need not.
+  bool cleared = false;
+};
+
 // Outputs of the force kernel, reused from step to step.
 struct ForceBuffers {
   std::vector<double> ax, ay, az;  // a^n
@@ -67,6 +90,11 @@ struct ForceBuffers {
   // pair kernel, one whose rows hold at least row_sum_terms terms on average
   // sums row by row.
   double dense_share = 0.5, row_sum_terms = 8;
+  // A list whose touching slots are at least sweep_share of its slots takes
+  // the fused sweep (sweeps()) in every step, which rounds the sums of the
+  // forces otherwise.
+  double sweep_share = 0.5;
+  SweepPlan sweep;
   void resize(std::size_t n, std::size_t pairs);
 };
 inline constexpr std::size_t kTermLanes = 4;
@@ -79,13 +107,43 @@ inline constexpr std::size_t kTermLanes = 4;
 // particle the sum of its terms (ForceBuffers::sums), in the fixed order of
 // its row: the same sums for any thread count. A fused time step runs pass 2
 // together with the move, which forms a^n; compute_accelerations forms it
-// for a measured step.
+// for a measured step (with the sweep below where the list sweeps()).
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out);
 void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                    std::size_t begin, std::size_t end, ForceBuffers& out);
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w,
                            double g, double dt, ForceBuffers& out);
+
+// The fused sweep, for dense lists (a plug): forces F(r^n, u^n) from the
+// same pair forces as pair_forces, in one pass over the slots. Rows go in
+// ascending blocks; a block's pair forces f (dense_slots) land in an L1
+// scratch, and then, in slot order, +f adds to its row's sum and -f to its
+// partner's. So a particle's sum gathers the reactions of the lower rows
+// (ascending), then its own slots, then its walls: another order than
+// VerletList::terms() (own slots first), so sums differ from gather_forces's
+// by rounding. A list that sweeps() therefore takes the sweep in every step,
+// measured (compute_accelerations) or not, and the choice depends on the
+// list only, not on the threads: the trajectory depends on neither. Keeping
+// the sparse path's order keeps its speed (reactions first cost the gas and
+// cluster states ~5 %: docs/performance.md). A thread's particles [cut[t], cut[t + 1]) get the reactions from other
+// threads' rows by recomputing those rows (its halo), so no sum is written
+// by two threads and the order is the same for any thread count. The move
+// (x, v and u of a particle) runs during the sweep for a thread's inner
+// particles, whose data no later row and no other thread reads, and for the
+// rest (sweep_move_rest) once every thread's sweep is done. prepare_sweep
+// runs once (serial) before the threads' sweep_forces. Both return whether
+// a moved particle left its list reach.
+struct SweepMove {  // moves particles [begin, end); none without run (a measured step)
+  bool (*run)(const void* kernel, std::size_t begin, std::size_t end) = nullptr;
+  const void* kernel = nullptr;
+  bool operator()(std::size_t begin, std::size_t end) const { return run(kernel, begin, end); }
+};
+bool sweeps(const VerletList& vl, const ForceBuffers& out);
+void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out);
+bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+                  std::size_t thread, const SweepMove& move, ForceBuffers& out);
+bool sweep_move_rest(std::size_t thread, const SweepMove& move, ForceBuffers& out);
 
 // What thermo output reports about the configuration r^n.
 struct Contacts {

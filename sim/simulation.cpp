@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "cell_order.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
@@ -63,6 +65,11 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) bool move_range(con
     stale |= dx * dx + dy * dy + dz * dz > limit2;
   }
   return stale != 0;
+}
+
+// move_range for the sweep, which knows its kernel only as a pointer.
+bool move_part(const void *kernel, std::size_t begin, std::size_t end) {
+  return move_range(*static_cast<const MoveKernel *>(kernel), begin, end);
 }
 
 MoveKernel move_kernel(State& s, ForceBuffers& f, const VerletList& vl, const Params& p, double g) {
@@ -152,8 +159,12 @@ void Simulation::advance(bool measure) {
   }
   const Walls w = walls();
   update_list(w);
-  pair_forces(ff_, s_, verlet_, w, p_.run.dt, f_);
   const std::size_t n = s_.size();
+  if (sweeps(verlet_, f_)) {
+    sweep_step(w);
+    return;
+  }
+  pair_forces(ff_, s_, verlet_, w, p_.run.dt, f_);
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   // Per chunk of particles: their forces, then their move, while the chunk's
   // data is still in cache.
@@ -161,6 +172,31 @@ void Simulation::advance(bool measure) {
     gather_forces(ff_, s_, verlet_, w, p_.run.dt, begin, end, f_);
     return move_range(mover, begin, end);
   }));
+}
+
+// The fused sweep (forces.hpp) on fixed ranges; each thread moves its inner
+// particles as the sweep passes them, the rest once every thread's sweep is
+// done (other threads read their positions and u).
+void Simulation::sweep_step(const Walls &w) {
+  const std::size_t n = s_.size();
+  const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
+  prepare_sweep(s_, verlet_, p_.run.dt, threads, f_);
+  const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
+  const SweepMove move{move_part, &mover};
+  const int team = static_cast<int>(threads);
+  bool stale = false;
+#pragma omp parallel num_threads(team) reduction(|| : stale)
+  {
+    // Each thread one part, unless the runtime gave fewer threads.
+    const auto first = static_cast<std::size_t>(omp_get_thread_num());
+    const auto stride = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t t = first; t < threads; t += stride)
+      stale = sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, move, f_) || stale;
+#pragma omp barrier
+    for (std::size_t t = first; t < threads; t += stride) stale = sweep_move_rest(t, move, f_) || stale;
+  }
+  f_.sweep.cleared = true;
+  finish_step(stale);
 }
 
 void Simulation::compute(bool measure) {
