@@ -4,12 +4,20 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <span>
 
 namespace granvdw {
 namespace {
+
+// A spinning wait's pause: lets the other hyperthread run, saves power.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
 
 // Clones for AVX-512 and AVX2 machines, picked at load time, and the portable
 // baseline: without FMA contraction every clone rounds alike, so the choice
@@ -681,10 +689,30 @@ bool sweeps(const VerletList& vl, const ForceBuffers& out) {
 
 void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out) {
   out.resize(s.size(), vl.pairs().index.size());
+  if (out.sweep.done.size() != 16 * threads) out.sweep.done.assign(16 * threads, -1);
+  ++out.sweep.epoch;
   learn_speeds(vl.pairs(), out.sweep);
   predict_velocities(s, dt, out);
   if (out.sweep.builds != vl.builds() || out.sweep.cut.size() != threads + 1) plan_sweep(vl, threads, out.sweep);
 }
+
+namespace {
+
+// Flag `part` (0: halo, 1: own rows) of a thread's sweep, a cache line each.
+std::atomic_ref<std::int64_t> done_flag(SweepPlan& plan, std::size_t thread, std::size_t part) {
+  return std::atomic_ref<std::int64_t>(plan.done[8 * (2 * thread + part)]);
+}
+
+void signal_done(SweepPlan& plan, std::size_t thread, std::size_t part) {
+  done_flag(plan, thread, part).store(plan.epoch, std::memory_order_release);
+}
+
+void wait_done(SweepPlan& plan, std::size_t thread, std::size_t part) {
+  const auto flag = done_flag(plan, thread, part);
+  while (flag.load(std::memory_order_acquire) != plan.epoch) spin_pause();
+}
+
+}  // namespace
 
 bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                   std::size_t thread, const SweepMove& move, ForceBuffers& out) {
@@ -704,15 +732,24 @@ bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, co
                       s.size()};
   if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
   for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
+  signal_done(out.sweep, thread, 0);
   const bool stale =
       sweep_own(k, wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, lo, hi), lo, hi, plan.inner[thread], move);
+  signal_done(out.sweep, thread, 1);
   out.sweep.seconds[thread] = omp_get_wtime() - start;
   return stale;
 }
 
 bool sweep_move_rest(std::size_t thread, const SweepMove& move, ForceBuffers& out) {
-  const SweepPlan& plan = out.sweep;
+  SweepPlan& plan = out.sweep;
   const std::size_t lo = plan.cut[thread], hi = plan.cut[thread + 1];
+  // Who may read this thread's shared particles: the halos of the others
+  // (their rows' slots reach any lower range) and the own rows of the lower
+  // threads (row i < j reads partner j).
+  for (std::size_t u = 0; u + 1 < plan.cut.size(); ++u) {
+    if (u != thread) wait_done(plan, u, 0);
+    if (u < thread) wait_done(plan, u, 1);
+  }
   const SweepPlan::Run inner = plan.inner[thread];
   const bool front = lo < inner.begin && move_and_clear(move, out.sums.data(), out.p_wall.data(), lo, inner.begin);
   const bool back = inner.end < hi && move_and_clear(move, out.sums.data(), out.p_wall.data(), inner.end, hi);

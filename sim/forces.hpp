@@ -57,6 +57,11 @@ struct SweepPlan {
   std::vector<std::vector<double>> scratch;  // per thread: a block's forces, then its powers
   std::size_t capacity = 0;                  // slots a scratch holds
   std::int64_t builds = -1;                  // the list build planned for
+  // Per thread, a cache line apart: the sweep (epoch) whose halo, then own
+  // rows, it has finished. A thread moves the particles other threads read
+  // once those are done with them, without a barrier for all.
+  std::int64_t epoch = 0;
+  std::vector<std::int64_t> done;
   // Whether the force sums and wall powers are all zero, as a sweep leaves
   // them (its moves clear what they read), so the next need not.
   bool cleared = false;
@@ -131,7 +136,8 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
 // by two threads and the order is the same for any thread count. The move
 // (x, v and u of a particle) runs during the sweep for a thread's inner
 // particles, whose data no later row and no other thread reads, and for the
-// rest (sweep_move_rest) once every thread's sweep is done. prepare_sweep
+// rest (sweep_move_rest) once the threads that read them are done: every
+// other thread's halo, the own rows of the lower threads. prepare_sweep
 // runs once (serial) before the threads' sweep_forces. Both return whether
 // a moved particle left its list reach.
 struct SweepMove {  // moves particles [begin, end); none without run (a measured step)

@@ -175,8 +175,8 @@ void Simulation::advance(bool measure) {
 }
 
 // The fused sweep (forces.hpp) on fixed ranges; each thread moves its inner
-// particles as the sweep passes them, the rest once every thread's sweep is
-// done (other threads read their positions and u).
+// particles as the sweep passes them, the rest once the threads that read
+// their positions and u are done with them (no barrier for all).
 void Simulation::sweep_step(const Walls &w) {
   const std::size_t n = s_.size();
   const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
@@ -192,7 +192,6 @@ void Simulation::sweep_step(const Walls &w) {
     const auto stride = static_cast<std::size_t>(omp_get_num_threads());
     for (std::size_t t = first; t < threads; t += stride)
       stale = sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, move, f_) || stale;
-#pragma omp barrier
     for (std::size_t t = first; t < threads; t += stride) stale = sweep_move_rest(t, move, f_) || stale;
   }
   f_.sweep.cleared = true;
