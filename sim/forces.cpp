@@ -438,16 +438,15 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
                            double dt, ForceBuffers& out) {
   const std::size_t n = s.size();
   if (sweeps(vl, out)) {  // the sweep's order of additions, as the unmeasured steps
-    const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
-    prepare_sweep(s, vl, dt, threads, out);
-    const int team = static_cast<int>(threads);
-#pragma omp parallel num_threads(team)
-    for (auto t = static_cast<std::size_t>(omp_get_thread_num()); t < threads;
-         t += static_cast<std::size_t>(omp_get_num_threads())) {
-      sweep_forces(ff, s, vl, w, dt, t, SweepMove{}, out);
-      accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), out.sweep.cut[t],
-                    out.sweep.cut[t + 1]);
-    }
+    const std::size_t parts = sweep_parts(n);
+    prepare_sweep(s, vl, dt, parts, out);
+    run_sweep_parts(
+        parts, [&](std::size_t t) { return sweep_forces(ff, s, vl, w, dt, t, SweepMove{}, out); },
+        [&](std::size_t t) {
+          accelerations(out.sums.data(), 1 / ff.m, g, out.ax.data(), out.ay.data(), out.az.data(), out.sweep.cut[t],
+                        out.sweep.cut[t + 1]);
+          return false;
+        });
     out.sweep.cleared = false;
     return;
   }
@@ -689,7 +688,8 @@ bool sweeps(const VerletList& vl, const ForceBuffers& out) {
 
 void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out) {
   out.resize(s.size(), vl.pairs().index.size());
-  if (out.sweep.done.size() != 16 * threads) out.sweep.done.assign(16 * threads, -1);
+  const std::size_t flags = 2 * SweepPlan::kFlagStride * threads;
+  if (out.sweep.done.size() != flags) out.sweep.done.assign(flags, -1);
   ++out.sweep.epoch;
   learn_speeds(vl.pairs(), out.sweep);
   predict_velocities(s, dt, out);
@@ -700,7 +700,7 @@ namespace {
 
 // Flag `part` (0: halo, 1: own rows) of a thread's sweep, a cache line each.
 std::atomic_ref<std::int64_t> done_flag(SweepPlan& plan, std::size_t thread, std::size_t part) {
-  return std::atomic_ref<std::int64_t>(plan.done[8 * (2 * thread + part)]);
+  return std::atomic_ref<std::int64_t>(plan.done[SweepPlan::kFlagStride * (2 * thread + part)]);
 }
 
 void signal_done(SweepPlan& plan, std::size_t thread, std::size_t part) {

@@ -3,6 +3,8 @@
 // gravity over a half Verlet list, each pair evaluated once (physics.md 2.1-2.4).
 // The laws themselves, with their sign convention and sources, are in
 // granvdw/contact_law.hpp and granvdw/vdw.hpp; this file only arranges them.
+#include <omp.h>
+
 #include <algorithm>
 
 #include "chunks.hpp"
@@ -60,8 +62,9 @@ struct SweepPlan {
   // Per thread, a cache line apart: the sweep (epoch) whose halo, then own
   // rows, it has finished. A thread moves the particles other threads read
   // once those are done with them, without a barrier for all.
+  static constexpr std::size_t kFlagStride = 8;  // int64 per cache line
   std::int64_t epoch = 0;
-  std::vector<std::int64_t> done;
+  std::vector<std::int64_t> done;  // 2 flags per thread, kFlagStride apart
   // Whether the force sums and wall powers are all zero, as a sweep leaves
   // them (its moves clear what they read), so the next need not.
   bool cleared = false;
@@ -146,6 +149,26 @@ struct SweepMove {  // moves particles [begin, end); none without run (a measure
   bool operator()(std::size_t begin, std::size_t end) const { return run(kernel, begin, end); }
 };
 bool sweeps(const VerletList& vl, const ForceBuffers& out);
+// Parts a sweep of n particles is cut into: one per thread, from kMinParallel.
+inline std::size_t sweep_parts(std::size_t n) {
+  return n >= kMinParallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;
+}
+// In one parallel region, first(t) for each part t, then second(t): each
+// thread its own part, or several in turn if the runtime gives fewer
+// threads (so every part's first() runs before any thread waits in a
+// second()). Returns whether any call returned true.
+template <class First, class Second>
+bool run_sweep_parts(std::size_t parts, First&& first, Second&& second) {
+  bool any = false;
+#pragma omp parallel num_threads(static_cast <int>(parts)) reduction(|| : any)
+  {
+    const auto own = static_cast<std::size_t>(omp_get_thread_num());
+    const auto stride = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t t = own; t < parts; t += stride) any = first(t) || any;
+    for (std::size_t t = own; t < parts; t += stride) any = second(t) || any;
+  }
+  return any;
+}
 void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out);
 bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                   std::size_t thread, const SweepMove& move, ForceBuffers& out);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
-
 #include "cell_order.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/parallel.hpp"
@@ -178,22 +176,13 @@ void Simulation::advance(bool measure) {
 // particles as the sweep passes them, the rest once the threads that read
 // their positions and u are done with them (no barrier for all).
 void Simulation::sweep_step(const Walls &w) {
-  const std::size_t n = s_.size();
-  const auto threads = static_cast<std::size_t>(n >= kMinParallel ? omp_get_max_threads() : 1);
-  prepare_sweep(s_, verlet_, p_.run.dt, threads, f_);
+  const std::size_t parts = sweep_parts(s_.size());
+  prepare_sweep(s_, verlet_, p_.run.dt, parts, f_);
   const MoveKernel mover = move_kernel(s_, f_, verlet_, p_, gravity(time()));
   const SweepMove move{move_part, &mover};
-  const int team = static_cast<int>(threads);
-  bool stale = false;
-#pragma omp parallel num_threads(team) reduction(|| : stale)
-  {
-    // Each thread one part, unless the runtime gave fewer threads.
-    const auto first = static_cast<std::size_t>(omp_get_thread_num());
-    const auto stride = static_cast<std::size_t>(omp_get_num_threads());
-    for (std::size_t t = first; t < threads; t += stride)
-      stale = sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, move, f_) || stale;
-    for (std::size_t t = first; t < threads; t += stride) stale = sweep_move_rest(t, move, f_) || stale;
-  }
+  const bool stale = run_sweep_parts(
+      parts, [&](std::size_t t) { return sweep_forces(ff_, s_, verlet_, w, p_.run.dt, t, move, f_); },
+      [&](std::size_t t) { return sweep_move_rest(t, move, f_); });
   f_.sweep.cleared = true;
   finish_step(stale);
 }

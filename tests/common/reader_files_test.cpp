@@ -28,7 +28,6 @@ std::size_t open_descriptors() {
 void expect_no_leak(const std::string& path) {
   ReaderOptions options;
   options.diameter = 70e-6;
-  (void)open_descriptors();
   const std::size_t before = open_descriptors();
   for (int k = 0; k < 50; ++k) EXPECT_THROW(open_trajectory(path, options), Error) << path;
   EXPECT_EQ(open_descriptors(), before) << path;
