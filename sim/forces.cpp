@@ -290,11 +290,16 @@ void accelerations(const double* __restrict sums, double inv_m, double g, double
 }  // namespace
 
 void ForceBuffers::resize(std::size_t n, std::size_t pairs) {
-  for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall, &ux, &uy, &uz}) v->resize(n);
+  resize_sweep(n);
   terms.resize(kTermLanes * (pairs + n));
-  sums.resize(kTermLanes * n);
   for (auto* v : {&near_slot, &near_first, &near_second}) v->resize(pairs);
   for (auto* v : {&near_fx, &near_fy, &near_fz, &near_power}) v->resize(pairs);
+}
+
+void ForceBuffers::resize_sweep(std::size_t n) {
+  for (auto* v : {&ax, &ay, &az, &p_diss, &p_wall, &ux, &uy, &uz}) v->resize(n);
+  if (terms.size() < kTermLanes * n) terms.resize(kTermLanes * n);
+  sums.resize(kTermLanes * n);
 }
 
 namespace {
@@ -318,23 +323,12 @@ ContactKernel contact_kernel(const ForceField& ff, const State& s, const Walls& 
           ff.contact.k, ff.contact.mu_pair, dt,         ff.vdw.uniform()};
 }
 
-WallKernel wall_kernel(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
+// `term`: where the wall terms of particles 0, 1, ... go.
+WallKernel wall_kernel(const ForceField& ff, const State& s, const Walls& w, double dt, double* term,
                        ForceBuffers& out) {
-  return {s.z.data(),
-          s.vz.data(),
-          s.az.data(),
-          out.terms.data() + kTermLanes * vl.pairs().index.size(),
-          out.p_diss.data(),
-          out.p_wall.data(),
-          w.zlo,
-          w.zhi,
-          0.5 * ff.d,
-          w.velocity,
-          ff.contact.k,
-          ff.contact.mu_wall,
-          ff.near,
-          0.5 * dt,
-          dt};
+  return {s.z.data(), s.vz.data(), s.az.data(), term,       out.p_diss.data(), out.p_wall.data(),
+          w.zlo,      w.zhi,       0.5 * ff.d,  w.velocity, ff.contact.k,      ff.contact.mu_wall,
+          ff.near,    0.5 * dt,    dt};
 }
 
 // The list's rows that hold a wall term, within [begin, end).
@@ -419,7 +413,8 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
   const NeighborList& terms = vl.terms();
   double* term = out.terms.data();
   std::fill(out.p_wall.begin() + begin, out.p_wall.begin() + end, 0.0);
-  wall_terms(wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, begin, end));
+  wall_terms(wall_kernel(ff, s, w, dt, out.terms.data() + kTermLanes * vl.pairs().index.size(), out),
+             wall_rows(vl, begin, end));
   const SumKernel sums{terms.index.data(), vl.term_row().data(), term, out.sums.data()};
   if (static_cast<double>(terms.offset[end] - terms.offset[begin]) >=
       out.row_sum_terms * static_cast<double>(end - begin)) {
@@ -437,7 +432,7 @@ void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, c
 void compute_accelerations(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double g,
                            double dt, ForceBuffers& out) {
   const std::size_t n = s.size();
-  if (sweeps(vl, out)) {  // the sweep's order of additions, as the unmeasured steps
+  if (vl.sweeps()) {  // the sweep's order of additions, as the unmeasured steps
     const std::size_t parts = sweep_parts(n);
     prepare_sweep(s, vl, dt, parts, out);
     run_sweep_parts(
@@ -681,13 +676,8 @@ void learn_speeds(const NeighborList& pairs, SweepPlan& plan) {
 
 }  // namespace
 
-bool sweeps(const VerletList& vl, const ForceBuffers& out) {
-  return static_cast<double>(vl.touching().index.size()) >=
-         out.sweep_share * static_cast<double>(vl.pairs().index.size());
-}
-
 void prepare_sweep(const State& s, const VerletList& vl, double dt, std::size_t threads, ForceBuffers& out) {
-  out.resize(s.size(), vl.pairs().index.size());
+  out.resize_sweep(s.size());
   const std::size_t flags = 2 * SweepPlan::kFlagStride * threads;
   if (out.sweep.done.size() != flags) out.sweep.done.assign(flags, -1);
   ++out.sweep.epoch;
@@ -733,8 +723,8 @@ bool sweep_forces(const ForceField& ff, const State& s, const VerletList& vl, co
   if (!out.sweep.cleared) clear_moved(out.sums.data(), out.p_wall.data(), lo, hi);
   for (const SweepPlan::Run& run : plan.halo[thread]) sweep_halo(k, run.begin, run.end, lo, hi);
   signal_done(out.sweep, thread, 0);
-  const bool stale =
-      sweep_own(k, wall_kernel(ff, s, vl, w, dt, out), wall_rows(vl, lo, hi), lo, hi, plan.inner[thread], move);
+  const bool stale = sweep_own(k, wall_kernel(ff, s, w, dt, out.terms.data(), out), wall_rows(vl, lo, hi), lo, hi,
+                               plan.inner[thread], move);
   signal_done(out.sweep, thread, 1);
   out.sweep.seconds[thread] = omp_get_wtime() - start;
   return stale;

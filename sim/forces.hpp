@@ -82,7 +82,9 @@ struct ForceBuffers {
   bool predicted = false;
   // The force terms of VerletList::terms(), kTermLanes each: x, y, z, then
   // for a pair slot its gap h (+inf beyond the cut-off), which marks the
-  // slots near contact. Four lanes make a term one vector load.
+  // slots near contact. Four lanes make a term one vector load. The sweep
+  // needs none of the slots' terms nor the near scratch below: it keeps
+  // only the walls' terms, of particle i at kTermLanes i.
   std::vector<double> terms;
   std::vector<double> sums;  // kTermLanes per particle: the force on it, the sum of its terms
   // Scratch, one per slot: the slots near contact, their partners, forces
@@ -98,12 +100,9 @@ struct ForceBuffers {
   // pair kernel, one whose rows hold at least row_sum_terms terms on average
   // sums row by row.
   double dense_share = 0.5, row_sum_terms = 8;
-  // A list whose touching slots are at least sweep_share of its slots takes
-  // the fused sweep (sweeps()) in every step, which rounds the sums of the
-  // forces otherwise.
-  double sweep_share = 0.5;
   SweepPlan sweep;
-  void resize(std::size_t n, std::size_t pairs);
+  void resize(std::size_t n, std::size_t pairs);  // for the two passes
+  void resize_sweep(std::size_t n);               // for the sweep
 };
 inline constexpr std::size_t kTermLanes = 4;
 
@@ -115,7 +114,7 @@ inline constexpr std::size_t kTermLanes = 4;
 // particle the sum of its terms (ForceBuffers::sums), in the fixed order of
 // its row: the same sums for any thread count. A fused time step runs pass 2
 // together with the move, which forms a^n; compute_accelerations forms it
-// for a measured step (with the sweep below where the list sweeps()).
+// for a measured step (with the sweep below where VerletList::sweeps()).
 void pair_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
                  ForceBuffers& out);
 void gather_forces(const ForceField& ff, const State& s, const VerletList& vl, const Walls& w, double dt,
@@ -130,7 +129,7 @@ void compute_accelerations(const ForceField& ff, const State& s, const VerletLis
 // partner's. So a particle's sum gathers the reactions of the lower rows
 // (ascending), then its own slots, then its walls: another order than
 // VerletList::terms() (own slots first), so sums differ from gather_forces's
-// by rounding. A list that sweeps() therefore takes the sweep in every step,
+// by rounding. A list that sweeps() (VerletList) therefore takes the sweep in every step,
 // measured (compute_accelerations) or not, and the choice depends on the
 // list only, not on the threads: the trajectory depends on neither. Keeping
 // the sparse path's order keeps its speed (reactions first cost the gas and
@@ -148,7 +147,6 @@ struct SweepMove {  // moves particles [begin, end); none without run (a measure
   const void* kernel = nullptr;
   bool operator()(std::size_t begin, std::size_t end) const { return run(kernel, begin, end); }
 };
-bool sweeps(const VerletList& vl, const ForceBuffers& out);
 // Parts a sweep of n particles is cut into: one per thread, from kMinParallel.
 inline std::size_t sweep_parts(std::size_t n) {
   return n >= kMinParallel ? static_cast<std::size_t>(omp_get_max_threads()) : 1;

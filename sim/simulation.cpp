@@ -158,7 +158,7 @@ void Simulation::advance(bool measure) {
   const Walls w = walls();
   update_list(w);
   const std::size_t n = s_.size();
-  if (sweeps(verlet_, f_)) {
+  if (verlet_.sweeps()) {
     sweep_step(w);
     return;
   }

@@ -51,9 +51,9 @@ class Simulation {
     f_.dense_share = dense_share;
     f_.row_sum_terms = row_sum_terms;
   }
-  // Which lists take the fused sweep (ForceBuffers::sweep_share); it rounds
-  // the force sums otherwise, the same for any thread count.
-  void set_sweep_share(double share) { f_.sweep_share = share; }
+  // Which lists take the fused sweep (VerletList::sweeps); it rounds the
+  // force sums otherwise, the same for any thread count.
+  void set_sweep_share(double share) { verlet_.set_sweep_share(share); }
   // Resuming: the Verlet list of the checkpointed run, from its reference positions.
   void restore_list(std::vector<double> x, std::vector<double> y, std::vector<double> z) {
     verlet_.build_from(std::move(x), std::move(y), std::move(z), box());

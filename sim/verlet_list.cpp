@@ -37,9 +37,22 @@ void VerletList::build_rest(const Box& box) {
 #pragma omp parallel for schedule(static) if (n >= kMinParallel)
   for (std::size_t i = 0; i < n; ++i)
     std::fill(owner_.begin() + pairs_.offset[i], owner_.begin() + pairs_.offset[i + 1], static_cast<std::uint32_t>(i));
-  build_terms();
   build_touching(box);
+  sweeps_ = dense();
+  build_terms(!sweeps_);
   ++builds_;
+}
+
+void VerletList::set_sweep_share(double share) {
+  sweep_share_ = share;
+  if (rx_.empty()) return;
+  const bool numbered = !sweeps_;
+  sweeps_ = dense();
+  if (!sweeps_ && !numbered) build_terms(true);
+}
+
+bool VerletList::dense() const {
+  return static_cast<double>(touching_.index.size()) >= sweep_share_ * static_cast<double>(pairs_.index.size());
 }
 
 void VerletList::build_touching(const Box& box) {
@@ -68,8 +81,9 @@ void VerletList::build_touching(const Box& box) {
 // of lower rows that name it, and with particles in cell order those rows
 // lie just below a, from the first row whose partners reach a on. Each
 // block scans them in ascending slot order, so every row gets the same
-// terms in the same order for any number of threads.
-void VerletList::build_terms() {
+// terms in the same order for any number of threads. Not numbered (a list
+// that sweeps): only the rows with a wall term.
+void VerletList::build_terms(bool numbered) {
   const std::size_t n = rx_.size();
   if (pairs_.index.size() + n > kTermBits) fail("Verlet list", "too many pairs to number their force terms");
   const auto pairs = static_cast<std::uint32_t>(pairs_.index.size());
@@ -85,7 +99,7 @@ void VerletList::build_terms() {
   std::vector<std::uint32_t> incoming(n, 0), place(n);
   std::vector<std::uint8_t> wall(n);
   terms_.offset.assign(n + 1, 0);
-  terms_.index.resize(2 * static_cast<std::size_t>(pairs) + n);  // an upper bound, trimmed below
+  terms_.index.resize(numbered ? 2 * static_cast<std::size_t>(pairs) + n : 0);  // an upper bound, trimmed below
   term_row_.resize(terms_.index.size());
   std::vector<std::vector<std::uint32_t>> walls_of(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel if (n >= kMinParallel)
@@ -115,16 +129,22 @@ void VerletList::build_terms() {
       wall_rows_.clear();
       for (const auto& w : walls_of) wall_rows_.insert(wall_rows_.end(), w.begin(), w.end());
     }
-    for (std::size_t i = a; i < b; ++i) {
-      std::uint32_t e = terms_.offset[i];
-      for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) terms_.index[e++] = q;
-      if (wall[i]) terms_.index[e++] = pairs + static_cast<std::uint32_t>(i);
-      place[i] = e;
-      std::fill(term_row_.begin() + terms_.offset[i], term_row_.begin() + terms_.offset[i + 1],
-                static_cast<std::uint32_t>(i));
+    if (numbered) {
+      for (std::size_t i = a; i < b; ++i) {
+        std::uint32_t e = terms_.offset[i];
+        for (std::uint32_t q = off[i]; q < off[i + 1]; ++q) terms_.index[e++] = q;
+        if (wall[i]) terms_.index[e++] = pairs + static_cast<std::uint32_t>(i);
+        place[i] = e;
+        std::fill(term_row_.begin() + terms_.offset[i], term_row_.begin() + terms_.offset[i + 1],
+                  static_cast<std::uint32_t>(i));
+      }
+      for_each_reaction([&](std::uint32_t q, std::uint32_t j) { terms_.index[place[j]++] = q | kNegate; });
+      for (std::size_t i = a; i < b; ++i) terms_.index[terms_.offset[i]] |= kRowStart;
     }
-    for_each_reaction([&](std::uint32_t q, std::uint32_t j) { terms_.index[place[j]++] = q | kNegate; });
-    for (std::size_t i = a; i < b; ++i) terms_.index[terms_.offset[i]] |= kRowStart;
+  }
+  if (!numbered) {
+    terms_.offset.clear();
+    return;
   }
   terms_.index.resize(terms_.offset[n]);
   term_row_.resize(terms_.offset[n]);

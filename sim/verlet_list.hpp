@@ -56,7 +56,13 @@ class VerletList {
   // the flags below, so that one flat loop sums all rows without a branch
   // per row.
   static constexpr std::uint32_t kRowStart = 1u << 31, kNegate = 1u << 30, kTermBits = kNegate - 1;
+  // Empty for a list that sweeps(): the fused sweep sums in its own order.
   const NeighborList& terms() const { return terms_; }
+  // Whether the list is dense enough for the force kernel's fused sweep:
+  // its touching slots at least sweep_share of all (a plug). Decided per
+  // build; a new share applies to the list as it is.
+  bool sweeps() const { return sweeps_; }
+  void set_sweep_share(double share);
   // Row i: its slots whose pair may come closer than `touch` before the next
   // build (closer than touch + skin at the build), ascending. The force
   // kernel looks for contacts among these only: a quarter to a half of all
@@ -71,14 +77,17 @@ class VerletList {
 
  private:
   double r_cut_, skin_, touch_;
+  double sweep_share_ = 0.5;
+  bool sweeps_ = false;
   WallReach walls_;
   std::vector<double> rx_, ry_, rz_;
   NeighborList pairs_, terms_, touching_;
   std::vector<std::uint32_t> owner_;
   std::vector<std::uint32_t> term_row_, wall_rows_;
   void build_rest(const Box& box);  // what follows from the pairs
-  void build_terms();
+  void build_terms(bool numbered);  // numbered: terms_ and term_row_ too, else wall_rows_ only
   void build_touching(const Box& box);
+  bool dense() const;  // touching slots at least sweep_share_ of all
   std::int64_t builds_ = 0;
 };
 
