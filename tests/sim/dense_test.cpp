@@ -7,6 +7,7 @@
 
 #include "init.hpp"
 #include "simulation.hpp"
+#include "verlet_list.hpp"
 
 namespace granvdw {
 namespace {
@@ -64,6 +65,28 @@ TEST(DenseKernels, ThePlugTakesTheSweep) {
   omp_set_num_threads(omp_get_num_procs());
   expect_identical(chosen, swept);
   EXPECT_NE(swept.x, sparse.x);
+}
+
+// A plug's list sweeps and numbers no force terms (the sweep sums in its
+// own order: no memory for them); asked for the two passes, it numbers
+// every slot and reaction once, plus the rows' wall terms.
+TEST(DenseKernels, ASweepingListNumbersNoTerms) {
+  Config c;
+  c.box.lx = 20;
+  c.box.ly = 10;
+  c.init.mode = InitMode::crystal;
+  c.init.crystal_fraction = 0.8;
+  const Params p = derive(c);
+  const State s = make_initial_state(c, p).state;
+  const double d = p.particles.d;
+  VerletList vl(1.25 * d, 0.1 * d, 1.01 * d);
+  vl.build_from(s.x, s.y, s.z, Box{p.slab.lx, p.slab.ly, 0, p.slab.L});
+  ASSERT_TRUE(vl.sweeps());
+  EXPECT_TRUE(vl.terms().index.empty());
+  EXPECT_FALSE(vl.wall_rows().empty());
+  vl.set_sweep_share(2.0);
+  ASSERT_FALSE(vl.sweeps());
+  EXPECT_EQ(vl.terms().index.size(), 2 * vl.pairs().index.size() + vl.wall_rows().size());
 }
 
 }  // namespace
