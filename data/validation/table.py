@@ -9,7 +9,7 @@ the dense mode and of the whole distribution, the fcc/hcp q6 peak weights,
 Z at r_c and at the first g(r) minimum, xi = 12 clusters, and the thesis's
 observation beside it.
 
-    data/validation/table.py [--runs data/validation/runs.csv] [--spacing-time 0.25] [--last 6]
+    data/validation/table.py [--runs data/validation/runs.csv] [--spacing-time 0.25] [--last 6] [--only NAME]...
 """
 import argparse
 import csv
@@ -72,9 +72,13 @@ def main():
     ap.add_argument("--analyze", default=os.path.join(ROOT, "build", "analysis", "cli", "granvdw-analyze"))
     ap.add_argument("--spacing-time", type=float, default=0.25, help="seconds between pooled frames")
     ap.add_argument("--last", type=int, default=6, help="frames pooled")
+    ap.add_argument("--only", action="append", default=[], metavar="NAME", help="this run only (repeatable)")
     a = ap.parse_args()
     with open(a.runs, newline="") as f:
-        runs = list(csv.DictReader(f))
+        runs = [r for r in csv.DictReader(f) if not a.only or r["name"] in a.only]
+    unknown = set(a.only) - {r["name"] for r in runs}
+    if unknown:
+        sys.exit(f"table.py: not in {a.runs}: {', '.join(sorted(unknown))}")
     series = None
     for r in runs:
         path = os.path.join(a.dir, r["name"] + ".h5")
