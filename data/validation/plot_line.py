@@ -20,9 +20,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 # The thesis at phi = 0.16 (physics.md, published observations): RCP-G at 0.35-0.40 d,
 # PC-G at 0.50 d (the RCP-G/PC-G boundary near 0.42 d, nearly independent of phi), a
-# homogeneous gas at 0.60 d; below ~0.35 d a cluster.
+# homogeneous gas at 0.60 d; below ~0.35 d a cluster. Between 0.50 d and 0.60 d it reports
+# nothing, so that stays blank.
 THESIS_BANDS = [(0.28, 0.35, "cluster", "0.85"), (0.35, 0.40, "RCP-G", "0.70"),
-                (0.42, 0.55, "PC-G", "0.55"), (0.58, 0.62, "gas", "0.92")]
+                (0.42, 0.52, "PC-G", "0.55"), (0.58, 0.62, "gas", "0.92")]
 
 
 def late_gas(path, late):
@@ -53,10 +54,10 @@ def main():
     for path in a.series:
         gas, end = late_gas(path, a.late)
         name = os.path.splitext(os.path.basename(path))[0]
-        marker = "s" if "seed2" in name else "o"
-        ax.plot(amplitude(path), gas, marker, color="C0" if marker == "o" else "C1", zorder=2)
-        ax.annotate(f"{end:.0f} s", (amplitude(path), gas), textcoords="offset points", xytext=(4, -10),
-                    fontsize=7)
+        second = "seed2" in name
+        ax.plot(amplitude(path), gas, "s" if second else "o", color="C1" if second else "C0", zorder=2)
+        ax.annotate(f"{end:.0f} s", (amplitude(path), gas), textcoords="offset points",
+                    xytext=(4, 4) if second else (4, -10), fontsize=7)
     ax.plot([], [], "o", color="C0", label="seed 1")
     ax.plot([], [], "s", color="C1", label="seed 2")
     ax.set_xlabel("drive amplitude A (d)")

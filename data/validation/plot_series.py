@@ -31,7 +31,8 @@ def main():
     ap.add_argument("--title", default="")
     ap.add_argument("--logy", action="store_true", help="logarithmic y axis (a gas fraction's tail)")
     a = ap.parse_args()
-    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    many = len(a.series) > 5  # then the legend goes beside the axes, off the lines
+    fig, ax = plt.subplots(figsize=(8.4 if many else 6.4, 3.8))
     for path in a.series:
         t, data = read(path)
         if a.column not in data.dtype.names:
@@ -42,7 +43,10 @@ def main():
     ax.set_title(a.title)
     if a.logy:
         ax.set_yscale("log")
-    ax.legend(fontsize=8)
+    if many:
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    else:
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(a.output, dpi=120)
 
