@@ -46,9 +46,8 @@ void VerletList::build_rest(const Box& box) {
 void VerletList::set_sweep_share(double share) {
   sweep_share_ = share;
   if (rx_.empty()) return;
-  const bool numbered = !sweeps_;
   sweeps_ = dense();
-  if (!sweeps_ && !numbered) build_terms(true);
+  if (!sweeps_ && terms_.offset.empty()) build_terms(true);
 }
 
 bool VerletList::dense() const {

@@ -17,6 +17,7 @@ import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from plot_series import read  # noqa: E402  (this folder is the script's path)
 
 # The thesis at phi = 0.16 (physics.md, published observations): RCP-G at 0.35-0.40 d,
 # PC-G at 0.50 d (the RCP-G/PC-G boundary near 0.42 d, nearly independent of phi), a
@@ -27,8 +28,7 @@ THESIS_BANDS = [(0.28, 0.35, "cluster", "0.85"), (0.35, 0.40, "RCP-G", "0.70"),
 
 
 def late_gas(path, late):
-    data = np.genfromtxt(path, delimiter=",", names=True)
-    t = data["time_s"] if "time_s" in data.dtype.names else data["step"] * 1e-6
+    t, data = read(path)
     keep = t >= t[-1] * (1 - late)
     return float(np.mean(data["gas_fraction"][keep])), float(t[-1])
 
