@@ -191,8 +191,10 @@ class Builder {
       if (p_.ConsumeBool()) granvdw::h5::write_attr(g, "diameter", value(1e-4));
       else strings(g, "diameter", {"70um"});
     }
-    if (p_.ConsumeBool())
+    if (p_.ConsumeBool()) {
+      if (!granvdw::h5::exists(file, "parameters")) group(file, "parameters");
       granvdw::h5::write_string_dataset(file, "parameters/config", p_.ConsumeRandomLengthString(64));
+    }
   }
 
  private:
