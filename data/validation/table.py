@@ -4,7 +4,7 @@
 For each run named in data/validation/runs.csv (name, series, thesis) whose
 trajectory out/validation/NAME.h5 exists, runs `granvdw-analyze classify
 --json` on its last frames and prints one row per run, grouped by series:
-box, A, h0, start, steps, simulated time, label (margin, steady?), gas fraction, phi_pmax of
+box, A, h0, start, seed, steps, simulated time, label (margin, steady?), gas fraction, phi_pmax of
 the dense mode and of the whole distribution, the fcc/hcp q6 peak weights,
 Z at r_c and at the first g(r) minimum, xi = 12 clusters, and the thesis's
 observation beside it.
@@ -21,7 +21,7 @@ import sys
 import h5py
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-HEADER = ("| run | box (d) | A/d | h0 (nm) | start | steps | time (s) | label (margin) | gas | phi_pmax dense / all "
+HEADER = ("| run | box (d) | A/d | h0 (nm) | start | seed | steps | time (s) | label (margin) | gas | phi_pmax dense / all "
           "| q6 peaks hcp / fcc | Z r_c / g(r) min | xi=12 clusters (largest) | thesis |")
 
 
@@ -42,7 +42,8 @@ def run_parameters(path):
         steps = int(f["particles/all/position/step"][-1])
         time = float(f["particles/all/position/time"][-1])
         return {"box": f"{box['lx']:g} x {box['ly']:g}", "h0": p["vdw"].attrs["h0"] * 1e9,
-                "start": "plug" if start == "file" else start, "steps": steps, "time": time}
+                "start": "plug" if start == "file" else start, "seed": int(init["seed"]), "steps": steps,
+                "time": time}
 
 
 def classify(analyze, path, spacing, last):
@@ -56,7 +57,8 @@ def classify(analyze, path, spacing, last):
 def row(name, thesis, par, c):
     e = c["evidence"]
     steady = "" if c["steady"]["steady"] else ", not steady"
-    return (f"| {name} | {par['box']} | {c['parameters']['A_d']:.2f} | {par['h0']:.2f} | {par['start']} "
+    return (f"| {name} | {par['box']} | {c['parameters']['A_d']:.2f} | {par['h0']:.2f} "
+            f"| {par['start']} | {par['seed']} "
             f"| {par['steps']:.3g} | {par['time']:.3g} | {c['label']} ({c['margin']:.2f}{steady}) "
             f"| {e['gas_fraction']:.3f} "
             f"| {e['phi_pmax']:.3f} / {e['phi_pmax_all']:.3f} "
