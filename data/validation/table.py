@@ -21,8 +21,8 @@ import sys
 import h5py
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-HEADER = ("| run | box (d) | A/d | h0 (nm) | start | seed | steps | time (s) | label (margin) | gas | phi_pmax dense / all "
-          "| q6 peaks hcp / fcc | Z r_c / g(r) min | xi=12 clusters (largest) | thesis |")
+HEADER = ("| run | box (d) | A/d | h0 (nm) | start | seed | steps | time (s) | label (margin) | gas "
+          "| phi_pmax dense / all | q6 peaks hcp / fcc | Z r_c / g(r) min | xi=12 clusters (largest) | thesis |")
 
 
 def open_run(path):
