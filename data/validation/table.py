@@ -57,7 +57,9 @@ def classify(analyze, path, spacing, last):
 def row(name, thesis, par, c):
     e = c["evidence"]
     steady = "" if c["steady"]["steady"] else ", not steady"
-    return (f"| {name} | {par['box']} | {c['parameters']['A_d']:.2f} | {par['h0']:.2f} "
+    a = c["parameters"]["A_d"]
+    amplitude = f"{a:.2f}" if abs(a - round(a, 2)) < 1e-9 else f"{a:.3f}"  # 0.50, 0.475
+    return (f"| {name} | {par['box']} | {amplitude} | {par['h0']:.2f} "
             f"| {par['start']} | {par['seed']} "
             f"| {par['steps']:.3g} | {par['time']:.3g} | {c['label']} ({c['margin']:.2f}{steady}) "
             f"| {e['gas_fraction']:.3f} "
