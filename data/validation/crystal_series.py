@@ -20,6 +20,7 @@ os.environ.setdefault("HDF5_USE_FILE_LOCKING", "FALSE")
 
 import h5py  # noqa: E402
 import numpy as np  # noqa: E402
+from frame_series import picked_frames  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HEADER = "step,time_s,dense_fraction,solid_fraction,solid_of_dense,largest_solid_cluster,xi12_fraction,phi_loc_mode"
@@ -47,13 +48,10 @@ def main():
     with h5py.File(a.run, "r", swmr=True) as f:  # runs that are still writing
         steps = f["particles/all/position/step"][()]
         times = f["particles/all/position/time"][()]
-    picked = list(range(0, len(steps), a.every))
-    if picked and picked[-1] != len(steps) - 1:
-        picked.append(len(steps) - 1)
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "particles.csv")
-        for k in picked:
+        for k in picked_frames(steps, a.every):
             cmd = [a.analyze, "particles", a.run, "--frames", str(k), "--threads", "1", "-q", "-o", out]
             done = subprocess.run(cmd, capture_output=True, text=True)
             if done.returncode:

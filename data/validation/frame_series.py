@@ -63,6 +63,12 @@ def last_step(csv_path):
     return int(lines[-1].split(",")[0]) if len(lines) > 1 else -1
 
 
+def picked_frames(steps, every, after=-1):
+    """Every k-th frame with step > after, and the last one."""
+    frames = [k for k in range(len(steps)) if steps[k] > after]
+    return frames[::every] + (frames[-1:] if frames and (len(frames) - 1) % every else [])
+
+
 def series(path, every, after):
     """Rows of every k-th frame with step > after (and the last frame)."""
     with h5py.File(path, "r", swmr=True) as f:  # runs that are still writing
@@ -71,10 +77,8 @@ def series(path, every, after):
         steps = pos["step"][()]
         times = pos["time"][()]
         edges = f["particles/all/box/edges"][()]
-        frames = [k for k in range(len(steps)) if steps[k] > after]
-        picked = frames[::every] + (frames[-1:] if frames and (len(frames) - 1) % every else [])
         rows = []
-        for k in picked:
+        for k in picked_frames(steps, every, after):
             v = pos["value"][k]
             if not np.all(np.isfinite(v)):
                 break

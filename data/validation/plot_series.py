@@ -2,8 +2,7 @@
 """One column of frame_series.py's CSVs against time, one line per run.
 
 Runs at different time steps compare at the same time, not the same step:
-the x axis is the CSV's time_s column, or step x 1e-6 s for series written
-before it had one (all runs then used dt = 1e-6 s).
+the x axis is the CSV's time_s column.
 
     data/validation/plot_series.py SERIES.csv... -o FIG.png [--column gas_fraction] [--title T] [--logy]
 """
@@ -19,8 +18,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def read(path):
     data = np.genfromtxt(path, delimiter=",", names=True)
-    t = data["time_s"] if "time_s" in data.dtype.names else data["step"] * 1e-6
-    return t, data
+    if "time_s" not in data.dtype.names:
+        raise SystemExit(f"plot_series.py: {path} has no column 'time_s'")
+    return data["time_s"], data
 
 
 def main():
