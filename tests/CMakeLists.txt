@@ -24,6 +24,7 @@ add_subdirectory(cli)
 add_subdirectory(sweep)
 add_subdirectory(ecosystem)
 add_subdirectory(python)
+add_subdirectory(validation)
 
 # flake8 over the tree's Python (.flake8); scripts/lint, which CI runs, adds
 # the C++ checks.

@@ -30,12 +30,15 @@ def frame_row(d):
     n = len(d)
     clusters = d["cluster"][d["cluster"] >= 0].astype(int)
     largest = np.bincount(clusters).max() if len(clusters) else 0
-    dense = d["phi_loc"][d["phi_loc"] >= 0.3]
-    counts, edges = np.histogram(dense, bins=50, range=(0.3, 0.8))
-    mode = 0.5 * (edges[counts.argmax()] + edges[counts.argmax() + 1]) if len(dense) else float("nan")
-    solid = (d["solid"] > 0).sum()
-    return (len(dense) / n, solid / n, solid / len(dense) if len(dense) else 0.0, largest / n,
-            (d["xi"] >= 12).sum() / n, mode)
+    dense = d["phi_loc"] >= 0.3
+    solid = d["solid"] > 0
+    counts, edges = np.histogram(d["phi_loc"][dense], bins=50, range=(0.3, 0.8))
+    mode = 0.5 * (edges[counts.argmax()] + edges[counts.argmax() + 1]) if dense.any() else float("nan")
+    # A crystal's surface particles are solid-like but face the gas with large
+    # Voronoi cells (phi_loc < 0.3): the share of the dense part counts only
+    # the dense ones.
+    of_dense = (solid & dense).sum() / dense.sum() if dense.any() else 0.0
+    return (dense.mean(), solid.mean(), of_dense, largest / n, (d["xi"] >= 12).mean(), mode)
 
 
 def main():
