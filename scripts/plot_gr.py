@@ -5,7 +5,8 @@
     scripts/plot_gr.py obs_a.h5 obs_b.h5 ... -o gr
 
 One curve per observables file, labelled with the A/d and phi of its source
-run, against r/d. Writes PREFIX.png and PREFIX.pdf.
+run (or --label, one per file in order: then in that order), against r/d.
+Writes PREFIX.png and PREFIX.pdf.
 
 g(r) is normalised by an ideal gas spread uniformly over the slab
 (analysis/density/rdf.hpp). A vibrated gas is not uniform in z: it is
@@ -41,10 +42,14 @@ def main():
     p.add_argument("observables", nargs="+", help="HDF5 files of granvdw-analyze observables")
     p.add_argument("-o", "--output", default="gr", help="prefix of the PNG and PDF")
     p.add_argument("--ymax", type=float, help="clip the contact peak at this g")
+    p.add_argument("--label", action="append", default=[],
+                   help="legend of the next file, in their order (repeatable; default: A/d and phi of its run)")
     a = p.parse_args()
+    if len(a.label) > len(a.observables):
+        p.error("more --label than files")
 
     curves = []
-    for path in a.observables:
+    for k, path in enumerate(a.observables):
         source = source_of(path)
         label = os.path.basename(path)
         if not os.path.exists(source):
@@ -52,10 +57,13 @@ def main():
         if os.path.exists(source):
             par = run_parameters(source)
             label = "A = %g d, phi = %.3g" % (par["A_d"], par["phi"])
+        if k < len(a.label):
+            label = a.label[k]
         with h5py.File(path, "r") as f:
             d = float(f.attrs["diameter"])
             curves.append((label, f["rdf/r"][()] / d, f["rdf/g"][()], z_plateau(f, d)))
-    curves.sort(key=lambda c: c[0])
+    if not a.label:
+        curves.sort(key=lambda c: c[0])
 
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for label, r, g, plateau in curves:

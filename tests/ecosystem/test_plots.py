@@ -90,6 +90,11 @@ class Plots(unittest.TestCase):
         labels = [line.get_label() for line in fig.axes[0].get_lines()]
         self.assertTrue(any("n(z)" in label for label in labels), labels)
 
+    def test_gr_takes_labels_in_file_order(self):
+        fig = figure_of("plot_gr", [self.obs, self.obs, "--label", "zeta", "--label", "alpha"])
+        labels = [line.get_label() for line in fig.axes[0].get_lines()]
+        self.assertEqual([label for label in labels if label in ("zeta", "alpha")], ["zeta", "alpha"])
+
 
 if __name__ == "__main__":
     unittest.main()
