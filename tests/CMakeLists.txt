@@ -16,6 +16,10 @@ function(granvdw_test name)
 endfunction()
 
 find_program(PYTHON3_DEBIAN NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+# What every Python test finds in its environment: the executables under test
+# and the trees.
+set(PY_TEST_ENV "GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;\
+GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRANVDW_BINARY_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 
 add_subdirectory(common)
 add_subdirectory(sim)

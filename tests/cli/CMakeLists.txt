@@ -4,7 +4,5 @@ foreach(t h5md_layout run_control sim_files bad_input live_read)
   add_test(NAME cli_${t}
            COMMAND ${PYTHON3_DEBIAN} -m unittest -v test_${t}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(cli_${t} PROPERTIES ENVIRONMENT
-    "GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;\
-GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(cli_${t} PROPERTIES ENVIRONMENT "${PY_TEST_ENV}")
 endforeach()

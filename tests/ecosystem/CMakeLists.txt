@@ -2,12 +2,10 @@
 # "Other tools"): ParaView through the XDMF files (skipped without pvpython
 # and xvfb-run: WITH_PARAVIEW=1 scripts/install-deps), ASE reading the
 # extended XYZ, the installed sweep, the SLURM profiles, the plotting scripts.
-set(ECO_ENV "GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;\
-GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRANVDW_BINARY_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 function(eco_test name module)
   add_test(NAME ecosystem_${name} COMMAND ${PYTHON3_DEBIAN} -m unittest -v ${module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(ecosystem_${name} PROPERTIES ENVIRONMENT "${ECO_ENV}" TIMEOUT 300 ${ARGN})
+  set_tests_properties(ecosystem_${name} PROPERTIES ENVIRONMENT "${PY_TEST_ENV}" TIMEOUT 300 ${ARGN})
 endfunction()
 eco_test(xdmf test_xdmf.XdmfFiles)
 eco_test(paraview test_xdmf.ParaView SKIP_REGULAR_EXPRESSION "skipped '")

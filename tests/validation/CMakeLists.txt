@@ -2,6 +2,4 @@
 # (data/validation/*.py), against constructed frames and the analyzer.
 add_test(NAME validation_scripts COMMAND ${PYTHON3_DEBIAN} -m unittest -v test_validation_scripts
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(validation_scripts PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "GRANVDW_ANALYZE=$<TARGET_FILE:granvdw-analyze>;GRANVDW_SIM=$<TARGET_FILE:granvdw-sim>;\
-GRANVDW_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+set_tests_properties(validation_scripts PROPERTIES TIMEOUT 300 ENVIRONMENT "${PY_TEST_ENV}")
