@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -12,8 +13,8 @@
 #include "granvdw/h5md_writer.hpp"
 #include "granvdw/log.hpp"
 #include "granvdw/version.hpp"
-#include "guard.hpp"
 #include "granvdw/xdmf_writer.hpp"
+#include "guard.hpp"
 #include "init.hpp"
 #include "output_lock.hpp"
 #include "progress.hpp"
@@ -25,27 +26,32 @@ namespace {
 
 const std::vector<SeriesSpec>& observables() {
   static const std::vector<SeriesSpec> s = {
-      {"kinetic_energy", "J"}, {"elastic_energy", "J"},   {"vdw_energy", "J"},      {"gravity_energy", "J"},
-      {"total_energy", "J"},   {"wall_work", "J"},        {"dissipated_energy", "J"}, {"pair_contacts", ""},
-      {"wall_contacts", ""},   {"bonds", ""},             {"max_overlap", ""},
+      {"kinetic_energy", "J"}, {"elastic_energy", "J"}, {"vdw_energy", "J"},        {"gravity_energy", "J"},
+      {"total_energy", "J"},   {"wall_work", "J"},      {"dissipated_energy", "J"}, {"pair_contacts", ""},
+      {"wall_contacts", ""},   {"bonds", ""},           {"max_overlap", ""},
   };
   return s;
 }
 
 std::vector<double> row(const Thermo& t) {
-  return {t.kinetic, t.elastic, t.vdw, t.gravity, t.total, t.wall_work, t.dissipated,
-          static_cast<double>(t.pair_contacts), static_cast<double>(t.wall_contacts),
-          static_cast<double>(t.bonds), t.max_overlap};
+  return {t.kinetic,
+          t.elastic,
+          t.vdw,
+          t.gravity,
+          t.total,
+          t.wall_work,
+          t.dissipated,
+          static_cast<double>(t.pair_contacts),
+          static_cast<double>(t.wall_contacts),
+          static_cast<double>(t.bonds),
+          t.max_overlap};
 }
 
 // Keys a resumed run may change: its length and what it writes.
-bool may_change_on_resume(const std::string& key) {
-  return key == "run.steps" || key.rfind("output.", 0) == 0;
-}
+bool may_change_on_resume(const std::string& key) { return key == "run.steps" || key.rfind("output.", 0) == 0; }
 
 Checkpoint snapshot(const Simulation& sim, const std::string& config_toml, const std::string& rng) {
-  return Checkpoint{sim.state(), sim.verlet().ref_x(), sim.verlet().ref_y(), sim.verlet().ref_z(), config_toml,
-                    rng};
+  return Checkpoint{sim.state(), sim.verlet().ref_x(), sim.verlet().ref_y(), sim.verlet().ref_z(), config_toml, rng};
 }
 
 // Into an existing one: copy-assignment keeps the vectors' storage.
@@ -65,13 +71,13 @@ std::string join(const std::vector<std::string>& v) {
 // The trajectory a checkpoint is to continue must be the same run, with the
 // same particles, and hold the rows up to the checkpoint. Read only: on any
 // fault the file is left as it was.
-void check_trajectory(const std::string& traj, const std::string& ckpt_path, const Checkpoint& c,
-                      const Config& saved, const Config& cfg) {
+void check_trajectory(const std::string& traj, const std::string& ckpt_path, const Checkpoint& c, const Config& saved,
+                      const Config& cfg) {
   const TrajectorySummary t = H5mdWriter::inspect(traj);
   const std::int64_t s = c.state.step;
   if (t.n != c.state.size())
-    fail(ckpt_path, "holds N = " + std::to_string(c.state.size()) + " particles but the trajectory " + traj +
-                        " has " + std::to_string(t.n) + " per frame");
+    fail(ckpt_path, "holds N = " + std::to_string(c.state.size()) + " particles but the trajectory " + traj + " has " +
+                        std::to_string(t.n) + " per frame");
   const Config written = parse_config(t.config_toml, traj + " /parameters/config");
   std::vector<std::string> bad;
   for (const auto& key : differing_keys(written, saved))
@@ -79,15 +85,15 @@ void check_trajectory(const std::string& traj, const std::string& ckpt_path, con
   if (!bad.empty())
     fail(ckpt_path, "belongs to another run than " + traj + ": their configurations differ in " + join(bad));
   if (t.velocities != cfg.output.velocities)
-    fail("output.velocities", std::string("must stay ") + (t.velocities ? "true" : "false") + " when resuming " +
-                                  traj + (t.velocities ? ", which has velocities" : ", which has none"));
+    fail("output.velocities", std::string("must stay ") + (t.velocities ? "true" : "false") + " when resuming " + traj +
+                                  (t.velocities ? ", which has velocities" : ", which has none"));
   auto rows_reach = [&](const std::vector<std::int64_t>& steps, std::int64_t every_then, std::int64_t every_now,
                         const char* what) {
     const std::int64_t every = std::max(every_then, every_now);
     if (steps.empty() || every <= 0) return;
     if (steps.front() > s)
-      fail(ckpt_path, "is at step " + std::to_string(s) + ", before the first " + what + " of " + traj +
-                          " (step " + std::to_string(steps.front()) + ")");
+      fail(ckpt_path, "is at step " + std::to_string(s) + ", before the first " + what + " of " + traj + " (step " +
+                          std::to_string(steps.front()) + ")");
     if (s - steps.back() > every)
       fail(ckpt_path, "is at step " + std::to_string(s) + " but the " + what + "s of " + traj + " end at step " +
                           std::to_string(steps.back()) + ", more than one interval (" + std::to_string(every) +
@@ -124,8 +130,8 @@ Start resumed_start(const RunOptions& opt, const Config& requested, const std::s
     if (!may_change_on_resume(key) && !n_from_file) bad.push_back(key);
   }
   if (!bad.empty())
-    fail(opt.config_path, "differs from the checkpointed run in " + join(bad) +
-                              " (only run.steps and output.* may change on --resume)");
+    fail(opt.config_path,
+         "differs from the checkpointed run in " + join(bad) + " (only run.steps and output.* may change on --resume)");
   st.cfg = saved;
   st.cfg.run.steps = requested.run.steps;
   st.cfg.output = requested.output;
@@ -165,6 +171,20 @@ H5mdLayout output_layout(const Simulation& sim, const Params& p, const Config& c
   layout.double_precision = cfg.output.double_precision;
   layout.config_toml = config_toml;
   layout.observables = observables();
+  // The model as the run used it (docs/model.md), so that tables of runs at
+  // other wells or dashpot conventions describe themselves.
+  const double e_vib = 0.5 * p.particles.m * std::pow(p.drive.amplitude * p.drive.omega, 2);
+  layout.derived = {{"particle_mass", p.particles.m, "kg"},
+                    {"mu_pair", p.contact.mu_pair, "kg s-1"},
+                    {"mu_wall", p.contact.mu_wall, "kg s-1"},
+                    {"restitution_pair", p.contact.eps_pair, "1"},
+                    {"restitution_wall", p.contact.eps_wall, "1"},
+                    {"contact_time", p.contact.t_contact, "s"},
+                    {"U0", p.vdw.U0, "J"},
+                    {"A_s", p.vdw.A_s, "J m"},
+                    {"E_vib", e_vib, "J"},
+                    {"filling_fraction", p.system.filling_fraction, "1"}};
+  layout.damping_mass = to_string(p.contact.convention);
   return layout;
 }
 
@@ -271,8 +291,8 @@ class Loop {
     if (thermo) out_.write_observables(n, t.time, row(t));
     if (frame) {
       const auto f = sim_.frame_by_id();
-      out_.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(),
-                       t.zlo, t.zhi);
+      out_.write_frame(n, t.time, f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data(), t.zlo,
+                       t.zhi);
     }
   }
 

@@ -1,5 +1,6 @@
 #include "granvdw/config.hpp"
 
+#include <toml++/toml.h>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,6 @@
 #include <map>
 #include <optional>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "granvdw/error.hpp"
 #include "granvdw/params.hpp"
@@ -56,8 +56,7 @@ std::string as_string(const toml::node& n, const std::string& where) {
   fail(where, "expected a string");
 }
 template <class E>
-E as_enum(const toml::node& n, const std::string& where,
-          std::initializer_list<std::pair<const char*, E>> choices) {
+E as_enum(const toml::node& n, const std::string& where, std::initializer_list<std::pair<const char*, E>> choices) {
   const std::string s = as_string(n, where);
   std::string names;
   for (auto& [name, value] : choices) {
@@ -78,11 +77,15 @@ const std::map<std::string, Setter>& setters() {
       {"contact.stiffness", NUM(contact.stiffness)},
       {"contact.restitution", NUM(contact.restitution)},
       {"contact.wall_restitution", NUM(contact.wall_restitution)},
+      {"contact.damping_mass",
+       [](Config& c, const toml::node& n, const std::string& w) {
+         c.contact.damping_mass =
+             as_enum<DampingMass>(n, w, {{"reduced", DampingMass::reduced}, {"particle", DampingMass::particle}});
+       }},
       {"vdw.model",
        [](Config& c, const toml::node& n, const std::string& w) {
-         c.vdw.model = as_enum<VdwModel>(n, w, {{"shifted", VdwModel::shifted},
-                                                {"original", VdwModel::original},
-                                                {"off", VdwModel::off}});
+         c.vdw.model = as_enum<VdwModel>(
+             n, w, {{"shifted", VdwModel::shifted}, {"original", VdwModel::original}, {"off", VdwModel::off}});
        }},
       {"vdw.hamaker", NUM(vdw.hamaker)},
       {"vdw.range", NUM(vdw.range)},
@@ -165,14 +168,18 @@ std::string trimmed(const std::string& s) {
 std::string printable(const std::string& s) {
   std::string out;
   for (unsigned char ch : s) {
-    if (ch == '\n') out += "\\n";
-    else if (ch == '\r') out += "\\r";
-    else if (ch == '\t') out += "\\t";
+    if (ch == '\n')
+      out += "\\n";
+    else if (ch == '\r')
+      out += "\\r";
+    else if (ch == '\t')
+      out += "\\t";
     else if (ch < 0x20 || ch == 0x7f) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\x%02x", ch);
       out += buf;
-    } else out += static_cast<char>(ch);
+    } else
+      out += static_cast<char>(ch);
   }
   return out;
 }
@@ -187,8 +194,7 @@ void apply_override(Config& c, const std::string& assignment, Origins& origins) 
       fail(where, "contains a control character (a newline?); one --set gives one key one value");
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
-  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    fail(where, "expected section.key=value");
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq) fail(where, "expected section.key=value");
   const std::string name = trimmed(assignment.substr(0, eq)), value = trimmed(assignment.substr(eq + 1));
   auto it = setters().find(name);
   if (it == setters().end()) fail(where + ": " + name, "unknown key");
@@ -230,8 +236,7 @@ class Checker {
   // lo <= v <= hi (nan fails too).
   void within(const std::string& key, double v, double lo, double hi, const std::string& unit) const {
     need(v >= lo && v <= hi, key,
-         "must lie in [" + shown(lo) + ", " + shown(hi) + "]" + (unit.empty() ? "" : " " + unit) + ", not " +
-             shown(v));
+         "must lie in [" + shown(lo) + ", " + shown(hi) + "]" + (unit.empty() ? "" : " " + unit) + ", not " + shown(v));
   }
   // Which key to blame for a limit that several keys set together: the one
   // the user touched last (a --set over the file over a default); ties go
@@ -303,10 +308,8 @@ void check_ranges(const Config& c, const Checker& k) {
   k.need(c.output.snapshot_every >= 0, "output.snapshot_every", "must be >= 0 (0: no frames)");
   k.need(c.output.thermo_every > 0, "output.thermo_every", "must be > 0");
   k.need(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: at the end only)");
-  k.need(c.init.crystal_fraction > 0 && c.init.crystal_fraction <= 1, "init.crystal_fraction",
-         "must lie in (0, 1]");
-  if (c.init.speed)
-    k.need(*c.init.speed >= 0 && std::isfinite(*c.init.speed), "init.speed", "must be >= 0 (m/s)");
+  k.need(c.init.crystal_fraction > 0 && c.init.crystal_fraction <= 1, "init.crystal_fraction", "must lie in (0, 1]");
+  if (c.init.speed) k.need(*c.init.speed >= 0 && std::isfinite(*c.init.speed), "init.speed", "must be >= 0 (m/s)");
   if (c.init.mode == InitMode::file)
     k.need(!c.init.from.empty(), k.culprit("init.from", {"init.mode"}),
            "mode \"file\" needs init.from, the H5MD file to start from");
@@ -338,8 +341,8 @@ void check_filling(const Config& c, const Checker& k, const std::string& src) {
     fail(src + ": system", "give filling_fraction or n_particles");
   }
   const char* nkey = c.system.n_particles ? "system.n_particles" : "system.filling_fraction";
-  k.need(phi <= 0.7405, nkey, "filling fraction " + std::to_string(phi) +
-                                  " cannot be packed (densest packing is 0.7405)");
+  k.need(phi <= 0.7405, nkey,
+         "filling fraction " + std::to_string(phi) + " cannot be packed (densest packing is 0.7405)");
   if (c.init.mode == InitMode::random)
     k.need(phi <= 0.35, nkey,
            "filling fraction " + std::to_string(phi) +
@@ -424,8 +427,8 @@ void check_stiffness(const Config& c, const Params& p, const Checker& k) {
                   "gives a vdW force at contact of %g N, which the contact spring balances only at an overlap of "
                   "%.3g d (F/k); at most 1 d before centres cross",
                   f, f / p.contact.k / d);
-    k.need(f / p.contact.k <= d,
-           k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}), why);
+    k.need(f / p.contact.k <= d, k.culprit("vdw.hamaker", {"vdw.h0", "vdw.shift_c", "vdw.model", "contact.stiffness"}),
+           why);
   }
 }
 
@@ -440,24 +443,30 @@ void check(const Config& c, const std::string& src, const Origins& origins) {
 
 const char* to_string(VdwModel m) {
   switch (m) {
-    case VdwModel::shifted: return "shifted";
-    case VdwModel::original: return "original";
-    case VdwModel::off: return "off";
+    case VdwModel::shifted:
+      return "shifted";
+    case VdwModel::original:
+      return "original";
+    case VdwModel::off:
+      return "off";
   }
   return "?";
 }
 const char* to_string(InitMode m) {
   switch (m) {
-    case InitMode::random: return "random";
-    case InitMode::file: return "file";
-    case InitMode::crystal: return "crystal";
+    case InitMode::random:
+      return "random";
+    case InitMode::file:
+      return "file";
+    case InitMode::crystal:
+      return "crystal";
   }
   return "?";
 }
 const char* to_string(Lattice l) { return l == Lattice::fcc ? "fcc" : "hcp"; }
+const char* to_string(DampingMass m) { return m == DampingMass::reduced ? "reduced" : "particle"; }
 
-Config parse_config(const std::string& text, const std::string& source,
-                    const std::vector<std::string>& overrides) {
+Config parse_config(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   Config c;
   Origins origins;
   toml::table root;
@@ -506,6 +515,7 @@ std::string to_toml(const Config& c) {
   k.insert("stiffness", c.contact.stiffness);
   k.insert("restitution", c.contact.restitution);
   if (c.contact.wall_restitution) k.insert("wall_restitution", *c.contact.wall_restitution);
+  k.insert("damping_mass", to_string(c.contact.damping_mass));
   auto& v = sec("vdw");
   v.insert("model", to_string(c.vdw.model));
   v.insert("hamaker", c.vdw.hamaker);

@@ -1,9 +1,9 @@
 #include "granvdw/h5md_writer.hpp"
 
+#include <toml++/toml.h>
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <toml++/toml.h>
 
 #include "granvdw/error.hpp"
 #include "granvdw/version.hpp"
@@ -18,8 +18,7 @@ using h5::Id;
 void create_element(hid_t parent, const std::string& name, hid_t type, const std::vector<hsize_t>& row,
                     const std::string& unit, hsize_t chunk_rows, bool compress) {
   Id g = h5::create_group(parent, name);
-  auto make = [&](const char* dname, hid_t t, const std::vector<hsize_t>& r, hsize_t crow, bool nan_fill,
-                  bool zip) {
+  auto make = [&](const char* dname, hid_t t, const std::vector<hsize_t>& r, hsize_t crow, bool nan_fill, bool zip) {
     std::vector<hsize_t> dims{0}, maxd{H5S_UNLIMITED}, chunk{crow};
     for (auto e : r) {
       dims.push_back(e);
@@ -112,7 +111,8 @@ void truncate_element(hid_t parent, const std::string& name, std::int64_t last_s
   }
 }
 
-void write_parameters(hid_t file, const std::string& config_toml) {
+void write_parameters(hid_t file, const H5mdLayout& layout) {
+  const std::string& config_toml = layout.config_toml;
   Id p = h5::create_group(file, "parameters");
   h5::write_attr(p, "program", std::string("granvdw-sim"));
   h5::write_attr(p, "version", std::string(kVersion));
@@ -124,12 +124,23 @@ void write_parameters(hid_t file, const std::string& config_toml) {
     Id g = h5::create_group(p, std::string(sec.str()));
     for (auto&& [key, value] : *node.as_table()) {
       const std::string k(key.str());
-      if (auto v = value.value_exact<double>()) h5::write_attr(g, k, *v);
-      else if (auto i = value.value_exact<std::int64_t>()) h5::write_attr(g, k, *i);
-      else if (auto b = value.value_exact<bool>()) h5::write_attr(g, k, static_cast<std::int64_t>(*b));
-      else if (auto s = value.value_exact<std::string>()) h5::write_attr(g, k, *s);
+      if (auto v = value.value_exact<double>())
+        h5::write_attr(g, k, *v);
+      else if (auto i = value.value_exact<std::int64_t>())
+        h5::write_attr(g, k, *i);
+      else if (auto b = value.value_exact<bool>())
+        h5::write_attr(g, k, static_cast<std::int64_t>(*b));
+      else if (auto s = value.value_exact<std::string>())
+        h5::write_attr(g, k, *s);
     }
   }
+  if (layout.derived.empty()) return;
+  Id g = h5::create_group(p, "derived");
+  for (const H5mdLayout::Derived& d : layout.derived) {
+    h5::write_attr(g, d.name, d.value);
+    h5::write_attr(g, d.name + "_unit", d.unit);
+  }
+  if (!layout.damping_mass.empty()) h5::write_attr(g, "damping_mass", layout.damping_mass);
 }
 
 }  // namespace
@@ -213,7 +224,7 @@ void H5mdWriter::build() {
     create_element(obs, s.name, H5T_IEEE_F64LE, r, s.unit, 256, false);
   }
   create_element(obs, "wall_position", H5T_IEEE_F64LE, {2}, "m", 256, false);
-  write_parameters(w.file_, layout.config_toml);
+  write_parameters(w.file_, layout);
   if (H5Fflush(w.file_, H5F_SCOPE_GLOBAL) < 0) fail("flush", h5::error_reason());
 }
 
@@ -248,8 +259,7 @@ H5mdWriter H5mdWriter::append(const std::string& path, const H5mdLayout& layout,
     fail(path, std::string("cannot resume: ") + e.what());
   }
   w.flush();
-  if (swmr && H5Fstart_swmr_write(w.file_) < 0)
-    fail(path, "cannot start SWMR writing: " + h5::error_reason());
+  if (swmr && H5Fstart_swmr_write(w.file_) < 0) fail(path, "cannot start SWMR writing: " + h5::error_reason());
   return w;
 }
 
@@ -276,9 +286,8 @@ TrajectorySummary H5mdWriter::inspect(const std::string& path) {
   return t;
 }
 
-void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, const double* y,
-                             const double* z, const double* vx, const double* vy, const double* vz,
-                             double zlo, double zhi) {
+void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
+                             const double* vx, const double* vy, const double* vz, double zlo, double zhi) {
   try {
     append_frame(step, time, x, y, z, vx, vy, vz, zlo, zhi);
   } catch (const Error& e) {
@@ -286,9 +295,8 @@ void H5mdWriter::write_frame(std::int64_t step, double time, const double* x, co
   }
 }
 
-void H5mdWriter::append_frame(std::int64_t step, double time, const double* x, const double* y,
-                              const double* z, const double* vx, const double* vy, const double* vz,
-                              double zlo, double zhi) {
+void H5mdWriter::append_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
+                              const double* vx, const double* vy, const double* vz, double zlo, double zhi) {
   const std::size_t n = layout_.n;
   Id all(H5Gopen2(file_, "particles/all", H5P_DEFAULT));
   Id obs(H5Gopen2(file_, "observables", H5P_DEFAULT));

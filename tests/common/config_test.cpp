@@ -37,6 +37,32 @@ TEST(Config, WallRestitutionSetsItsOwnDashpot) {
   EXPECT_NEAR(derive(c).contact.eps_wall, 0.9, 1e-12);
 }
 
+// The two readings of the thesis's calibration (contact_law.hpp): with the
+// particle mass, eps = 0.9 converts into the dashpot that gives a wall
+// exactly 0.9, and a pair (reduced mass m/2, so gamma twice as large) less.
+TEST(Config, DampingMassNamesTheReadingOfTheThesisCalibration) {
+  const Params reduced = derive(parse_config("", "t"));
+  const Params particle = derive(parse_config("[contact]\ndamping_mass = \"particle\"\n", "t"));
+  EXPECT_EQ(reduced.contact.convention, DampingMass::reduced);
+  EXPECT_NEAR(reduced.contact.mu_pair, 1.340e-6, 0.001e-6);
+  EXPECT_EQ(reduced.contact.eps_pair, 0.9);
+  EXPECT_NEAR(reduced.contact.eps_wall, 0.928, 0.001);
+  EXPECT_EQ(particle.contact.convention, DampingMass::particle);
+  EXPECT_NEAR(particle.contact.mu_pair, 1.895e-6, 0.001e-6);
+  EXPECT_EQ(particle.contact.mu_wall, particle.contact.mu_pair);  // one mu (thesis eq. 2.5)
+  EXPECT_NEAR(particle.contact.eps_wall, 0.9, 1e-12);
+  EXPECT_NEAR(particle.contact.eps_pair, 0.8615, 0.0001);
+  // The same model as the two restitutions given by hand.
+  const Params by_hand = derive(parse_config("[contact]\nrestitution = 0.8615\nwall_restitution = 0.9\n", "t"));
+  EXPECT_NEAR(by_hand.contact.mu_pair / particle.contact.mu_pair, 1, 1e-4);
+  EXPECT_NEAR(by_hand.contact.mu_wall / particle.contact.mu_wall, 1, 1e-12);
+  // It survives the round trip through the stored configuration.
+  EXPECT_EQ(
+      parse_config(to_toml(parse_config("[contact]\ndamping_mass = \"particle\"\n", "t")), "t").contact.damping_mass,
+      DampingMass::particle);
+  EXPECT_THROW(parse_config("[contact]\ndamping_mass = \"pair\"\n", "t"), Error);
+}
+
 TEST(Config, OverridesApplyAfterTheFileAndAcceptBareWords) {
   const Config c = parse_config("[drive]\namplitude = 0.3\n", "t",
                                 {"drive.amplitude=0.5", "vdw.model=off", "system.n_particles=100"});
@@ -72,7 +98,6 @@ TEST(Config, ErrorsNameTheKeyAndTheReason) {
   EXPECT_EQ(error_of("[run]\nsteps = 1e3\n"), "");  // an integral float is a fine step count
 }
 
-
 bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST(Config, NonFiniteNumbersAreRefusedForEveryKey) {
@@ -102,8 +127,8 @@ TEST(Config, MessagesNameWhereTheValueCameFrom) {
 TEST(Config, StepsPerCollisionBlameTheKeyGivenLast) {
   EXPECT_TRUE(has(error_of("[contact]\nstiffness = 1e6\n"), "contact.stiffness: gives a collision time"));
   EXPECT_TRUE(has(error_of("[contact]\nstiffness = 1e6\n[run]\ndt = 1e-6\n"), "run.dt: dt = 1e-06 s gives only"));
-  EXPECT_TRUE(has(error_of("[run]\ndt = 1e-6\n", {"particles.density=1"}),
-                  "--set particles.density=1: particles.density"));
+  EXPECT_TRUE(
+      has(error_of("[run]\ndt = 1e-6\n", {"particles.density=1"}), "--set particles.density=1: particles.density"));
   EXPECT_TRUE(has(error_of("[run]\ndt = 2e-5\n"), "test.toml: run.dt: dt = 2e-05 s gives only 6.3 steps"));
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "granvdw/contact_law.hpp"  // DampingMass
+
 namespace granvdw {
 
 enum class VdwModel { shifted, original, off };
@@ -19,16 +21,17 @@ struct Config {
     double density = 8900;    // kg/m^3
   } particles;
   struct {
-    double stiffness = 0.5;    // N/m, pairs and walls
-    double restitution = 0.9;  // pairs
+    double stiffness = 0.5;                  // N/m, pairs and walls
+    double restitution = 0.9;                // pairs
     std::optional<double> wall_restitution;  // default: wall dashpot = pair dashpot
+    DampingMass damping_mass = DampingMass::reduced;
   } contact;
   struct {
     VdwModel model = VdwModel::shifted;
-    double hamaker = 8.0e-20;      // J
-    std::optional<double> range;   // m, surface gap of the cut-off; default d/4
-    double h0 = 2e-10;             // m, inner cut-off (sets U0): calibrated, docs/validation.md
-    double shift_c = 100;          // shape of the shifted force, range d/c
+    double hamaker = 8.0e-20;     // J
+    std::optional<double> range;  // m, surface gap of the cut-off; default d/4
+    double h0 = 2e-10;            // m, inner cut-off (sets U0): calibrated, docs/validation.md
+    double shift_c = 100;         // shape of the shifted force, range d/c
   } vdw;
   struct {
     double lx = 160, ly = 20, lz = 18.5;  // d; lz is the wall gap L
@@ -88,5 +91,6 @@ std::vector<std::string> differing_keys(const Config& a, const Config& b);
 const char* to_string(VdwModel m);
 const char* to_string(InitMode m);
 const char* to_string(Lattice l);
+const char* to_string(DampingMass m);
 
 }  // namespace granvdw

@@ -37,13 +37,23 @@
 
 namespace granvdw {
 
+// Which mass converts the configured restitution eps into the dashpot: the
+// two readings of the thesis's calibration (docs/model.md, "Two readings").
+//   reduced:  mu_pair from eps with m_eff = m/2, so eps is the pair's
+//             restitution (0.9 -> eps_wall 0.928 with the shared dashpot);
+//   particle: the thesis's eq. 2.13 read literally, mu from eps with the
+//             particle mass m, one mu for pairs and walls (eq. 2.5): eps is
+//             then the wall's restitution and a pair's is lower (0.9 -> 0.8615).
+enum class DampingMass { reduced, particle };
+
 // The contact part of the parameters: one spring for pairs and walls, a
 // dashpot for each, and what they give.
 struct ContactParams {
-  double k = 0;                   // N/m, pairs and walls
+  double k = 0;                       // N/m, pairs and walls
   double mu_pair = 0, mu_wall = 0;    // dashpots, kg/s
   double eps_pair = 0, eps_wall = 0;  // restitution coefficients they give
-  double t_contact = 0;           // pair collision time pi/omega, s
+  double t_contact = 0;               // pair collision time pi/omega, s
+  DampingMass convention = DampingMass::reduced;
 };
 
 // Dashpot coefficient giving restitution eps for effective mass m_eff.
@@ -67,11 +77,13 @@ inline double contact_time(double mu, double m_eff, double k) {
 
 // The contact part for particles of mass m: the wall dashpot is the pair one
 // (thesis eq. 2.5 uses one mu) unless a wall restitution is given.
-inline ContactParams contact_params(double k, double eps_pair, std::optional<double> eps_wall, double m) {
+inline ContactParams contact_params(double k, double eps, std::optional<double> eps_wall, double m,
+                                    DampingMass convention = DampingMass::reduced) {
   ContactParams c;
   c.k = k;
-  c.eps_pair = eps_pair;
-  c.mu_pair = dashpot_from_restitution(eps_pair, m / 2, k);
+  c.convention = convention;
+  c.mu_pair = dashpot_from_restitution(eps, convention == DampingMass::reduced ? m / 2 : m, k);
+  c.eps_pair = convention == DampingMass::reduced ? eps : restitution_from_dashpot(c.mu_pair, m / 2, k);
   c.mu_wall = eps_wall ? dashpot_from_restitution(*eps_wall, m, k) : c.mu_pair;
   c.eps_wall = restitution_from_dashpot(c.mu_wall, m, k);
   c.t_contact = contact_time(c.mu_pair, m / 2, k);

@@ -22,16 +22,26 @@ struct H5mdLayout {
   bool velocities = true;
   bool double_precision = false;
   std::string config_toml;  // resolved configuration, stored in /parameters
+  // Quantities derived from it (U0, the dashpots and the restitutions they
+  // give, ...), stored as attributes of /parameters/derived so that a reader
+  // need not re-derive the model: name, value, unit.
+  struct Derived {
+    std::string name;
+    double value;
+    std::string unit;
+  };
+  std::vector<Derived> derived;
+  std::string damping_mass;  // /parameters/derived damping_mass, when given
   std::vector<SeriesSpec> observables;
 };
 
 // What a resumed run must agree with, read without changing the file.
 struct TrajectorySummary {
-  std::size_t n = 0;                      // particles per frame
+  std::size_t n = 0;  // particles per frame
   bool velocities = false;
-  std::vector<std::int64_t> frame_steps;  // /particles/all/position/step
-  std::vector<std::int64_t> thermo_steps; // /observables/kinetic_energy/step
-  std::string config_toml;                // /parameters/config
+  std::vector<std::int64_t> frame_steps;   // /particles/all/position/step
+  std::vector<std::int64_t> thermo_steps;  // /observables/kinetic_energy/step
+  std::string config_toml;                 // /parameters/config
 };
 
 // Every HDF5 call's result is checked: a failure (a full disk) throws
@@ -46,8 +56,8 @@ class H5mdWriter {
   static H5mdWriter append(const std::string& path, const H5mdLayout& layout, std::int64_t last_step);
   static TrajectorySummary inspect(const std::string& path);
 
-  void write_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
-                   const double* vx, const double* vy, const double* vz, double zlo, double zhi);
+  void write_frame(std::int64_t step, double time, const double* x, const double* y, const double* z, const double* vx,
+                   const double* vy, const double* vz, double zlo, double zhi);
   // One row of every observable, in layout order (width values each).
   void write_observables(std::int64_t step, double time, const std::vector<double>& values);
   void flush();
@@ -57,8 +67,8 @@ class H5mdWriter {
  private:
   H5mdWriter() = default;
   void build();
-  void append_frame(std::int64_t step, double time, const double* x, const double* y, const double* z,
-                    const double* vx, const double* vy, const double* vz, double zlo, double zhi);
+  void append_frame(std::int64_t step, double time, const double* x, const double* y, const double* z, const double* vx,
+                    const double* vy, const double* vz, double zlo, double zhi);
   std::string path_;
   H5mdLayout layout_;
   h5::Id file_;
