@@ -95,8 +95,9 @@ class Trajectory {
 };
 
 py::object classify(const std::string& path, std::size_t last, std::optional<std::int64_t> spacing, double spacing_time,
-                    std::size_t min_frames, std::optional<std::int64_t> from_step, const py::object& diameter,
-                    double rc, double dc, int xi_min, const std::optional<std::string>& thresholds_file,
+                    std::size_t min_frames, std::optional<std::int64_t> from_step, const py::object& start,
+                    const py::object& until, const py::object& diameter, double rc, double dc, int xi_min,
+                    const std::optional<std::string>& thresholds_file,
                     const std::optional<std::map<std::string, double>>& thresholds, const std::string& protocol,
                     double start_amplitude, bool strict, std::optional<int> threads) {
   // The classify command's options, resolved by its own code (classify_cli.hpp).
@@ -107,6 +108,10 @@ py::object classify(const std::string& path, std::size_t last, std::optional<std
   cli.options.min_frames = min_frames;
   cli.options.analysis = AnalysisSettings{rc, dc, xi_min};
   if (from_step) cli.from_step = *from_step;
+  // --from / --until: a step count (an int) or a time in seconds ("40s").
+  const auto bound = [](const py::object& v) { return v.is_none() ? std::string() : py::str(v).cast<std::string>(); };
+  cli.from = bound(start);
+  cli.until = bound(until);
   cli.diameter = length_text(diameter);
   if (thresholds_file) cli.thresholds_file = *thresholds_file;
   if (thresholds)
@@ -121,6 +126,8 @@ py::object classify(const std::string& path, std::size_t last, std::optional<std
   run.compute(path);
   if (strict && run.steadiness().checked && !run.steadiness().steady)
     fail(path, "not steady (--strict): " + run.steadiness().drifting.front());
+  if (strict && run.classifier().phase() == Phase::undecided)
+    fail(path, "undecided (--strict): " + run.classifier().remarks().front());
   const std::string report = classify_json_report(run, protocol, start_amplitude, options.thresholds);
   return py::module_::import("json").attr("loads")(report);
 }
@@ -210,16 +217,18 @@ Raises granvdw.Error naming the file (and frame and line of a dump).)");
 void bind_classify(py::module_& m) {
   m.def("classify", &classify, py::arg("path"), py::kw_only(), py::arg("last") = 20, py::arg("spacing") = py::none(),
         py::arg("spacing_time") = 1.0, py::arg("min_frames") = 3, py::arg("from_step") = py::none(),
-        py::arg("diameter") = py::none(), py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6,
-        py::arg("thresholds_file") = py::none(), py::arg("thresholds") = py::none(), py::arg("protocol") = "",
-        py::arg("start_amplitude") = NAN, py::arg("strict") = false, py::arg("threads") = py::none(),
+        py::arg("start") = py::none(), py::arg("until") = py::none(), py::arg("diameter") = py::none(),
+        py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6, py::arg("thresholds_file") = py::none(),
+        py::arg("thresholds") = py::none(), py::arg("protocol") = "", py::arg("start_amplitude") = NAN,
+        py::arg("strict") = false, py::arg("threads") = py::none(),
         R"(Phase label of a run, as `granvdw-analyze classify --json` gives it.
 
 Returns the JSON report as a dict: "label", "margin", "nearest" (the
 criterion closest to its threshold), "evidence", "decisions",
 "parameters", "steady", "frame_steps", "thresholds", "warnings"
 (docs/phases.md). The keywords are the CLI's options: last (--last),
-spacing, spacing_time (--spacing-time), min_frames, from_step, diameter, rc, dc, xi_min,
+spacing, spacing_time (--spacing-time), min_frames, from_step, start
+(--from) and until (--until): a step count or a time with an s ("40s"), diameter, rc, dc, xi_min,
 thresholds_file (--thresholds), thresholds (a dict, --threshold
 name=value each), protocol, start_amplitude, strict, threads.
 Raises granvdw.Error naming the file for unreadable input.)");

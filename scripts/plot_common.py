@@ -16,6 +16,7 @@ STYLES = {
     "homogeneous-gas": dict(marker="o", color="white", edgecolors="black", label="homogeneous gas"),
     "homogeneous-liquid": dict(marker="v", color="royalblue", label="homogeneous liquid"),
     "traveling-wave": dict(marker="*", color="crimson", label="traveling wave"),
+    "undecided": dict(marker="P", color="gold", label="undecided"),
     "failed": dict(marker="x", color="grey", label="failed"),
 }
 

@@ -15,6 +15,7 @@
 #include "io/json_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/text_writer.hpp"
+#include "phase/label_series.hpp"
 #include "phase/phase_table.hpp"
 #include "phase/run_classifier.hpp"
 
@@ -25,6 +26,7 @@ struct ClassifyCommand {
   std::string input, output, csv, protocol;
   ClassifyCli classify;
   double start_amplitude = NAN;
+  double series = 0;  // s: a label series of windows this long instead of one label
   bool json = false, strict = false, quiet = false;
 };
 
@@ -46,13 +48,18 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
   const Steadiness& s = run.steadiness();
   std::string out;
   char buf[2048];
-  std::snprintf(buf, sizeof buf, "%s: %s  (margin %.3f, nearest: %s %s %s)\n", run.path().c_str(),
-                to_string(c.phase()), c.margin(), c.nearest().quantity.c_str(), c.nearest().relation.c_str(),
+  std::snprintf(buf, sizeof buf, "%s: %s  (margin %.3f, nearest: %s %s %s)\n", run.path().c_str(), to_string(c.phase()),
+                c.margin(), c.nearest().quantity.c_str(), c.nearest().relation.c_str(),
                 c.nearest().threshold_name.c_str());
   out += buf;
-  std::snprintf(buf, sizeof buf, "  run         A/d %g  phi %g  eps %g  H %g J  g %g m/s^2  seed %lld  %s  N %zu\n",
-                p.amplitude_d, p.filling_fraction, p.restitution, p.hamaker, p.gravity,
-                static_cast<long long>(p.seed), (protocol.empty() ? p.init_mode : protocol).c_str(), e.particles);
+  std::snprintf(buf, sizeof buf, "  run         A/d %g  phi %g  g %g m/s^2  seed %lld  %s  N %zu\n", p.amplitude_d,
+                p.filling_fraction, p.gravity, static_cast<long long>(p.seed),
+                (protocol.empty() ? p.init_mode : protocol).c_str(), e.particles);
+  out += buf;
+  std::snprintf(buf, sizeof buf,
+                "  model       eps %g (%s mass: pair %.4f, wall %.4f)  H %g J  h0 %g m  U0 %.3g J  c %g\n",
+                p.restitution, p.damping_mass.empty() ? "?" : p.damping_mass.c_str(), p.restitution_pair,
+                p.restitution_wall, p.hamaker, p.h0, p.U0, p.shift_c);
   out += buf;
   if (!s.checked)
     out += "  steady      not checked (no energy series)\n";
@@ -63,32 +70,33 @@ std::string text_report(const RunClassifier& run, const std::string& protocol) {
                 run.frame_steps().size(), static_cast<long long>(run.frame_steps().front()),
                 static_cast<long long>(run.frame_steps().back()), static_cast<long long>(run.spacing()));
   out += buf;
-  std::snprintf(buf, sizeof buf,
-                "  evidence    gas (N_b = 0)         %.3f of all (q6 = 0 peak); gas_phi %.4f beside the dense part\n"
-                "              aggregate gas         %.3f  (aggregates < aggregate_min)\n"
-                "              dense fraction        %.3f  (phi_loc >= phi_dense)\n"
-                "              phi_pmax              %.3f dense mode, %.3f whole distribution\n"
-                "              q6 peaks (dense)      hcp 0.485: %.3f of it, sharpness %.2f; fcc 0.575: %.3f, %.2f\n"
-                "              Z (r_c)               dense %.2f (%.3f at Z >= z_crystal), all %.2f, aggr. gas %.2f\n"
-                "              Z (g(r) minimum)      r_min %.2f d: mean %.2f, width %.2f, dense %.2f\n"
-                "              g(r) second peak      %.3f (rise from g(r_min), less twice its error)\n"
-                "              crystalline fraction  %.3f  of the dense part (fcc %.3f, hcp %.3f)\n"
-                "              solid clusters        %.1f of >= 2, largest %.0f; of xi >= 12: %.1f, largest %.0f\n"
-                "              x-profile amplitude   %.3f  (k = %d; a uniform gas gives %.3f)\n"
-                "              plug centre           x amplitude %.2f d (%d swings), z %.2f d (%d swings)\n"
-                "              largest aggregate     %.3f  of the particles\n"
-                "              z-profile waves       rms %.3f, two-peak frames %.2f\n",
-                e.isolated_fraction, e.gas_phi, e.gas_fraction, e.dense_fraction, e.phi_pmax, e.phi_pmax_all,
-                e.q6_hcp.weight, e.q6_hcp.sharpness, e.q6_fcc.weight, e.q6_fcc.sharpness, e.z_dense, e.z12_fraction,
-                e.z_mean, e.z_gas, e.shell.r_min, e.shell.z_mean, e.shell.z_width, e.shell.z_dense,
-                e.shell.second_peak, e.crystalline_fraction, e.fcc_fraction, e.hcp_fraction, e.solid_clusters,
-                e.largest_solid_cluster, e.xi12_clusters, e.largest_xi12_cluster, e.x_amplitude, e.x_mode,
-                e.x_noise, e.plug.x.amplitude, e.plug.x.swings, e.plug.z.amplitude, e.plug.z.swings,
-                e.largest_aggregate, e.wave_amplitude, e.two_peak_frames);
+  std::snprintf(
+      buf, sizeof buf,
+      "  evidence    gas (N_b = 0)         %.3f of all (q6 = 0 peak); beside the dense part %.3f, gas_phi %.4f\n"
+      "              aggregate gas         %.3f  (aggregates < aggregate_min)\n"
+      "              dense fraction        %.3f  (phi_loc >= phi_dense)\n"
+      "              phi_pmax              %.3f dense mode, %.3f whole distribution\n"
+      "              q6 peaks (dense)      hcp 0.485: %.3f of it, sharpness %.2f; fcc 0.575: %.3f, %.2f\n"
+      "              Z (r_c)               dense %.2f (%.3f at Z >= z_crystal), all %.2f, aggr. gas %.2f\n"
+      "              Z (g(r) minimum)      r_min %.2f d: mean %.2f, width %.2f, dense %.2f\n"
+      "              g(r) second peak      %.3f (rise from g(r_min), less twice its error)\n"
+      "              crystalline fraction  %.3f  of the dense part (fcc %.3f, hcp %.3f)\n"
+      "              solid clusters        %.1f of >= 2, largest %.0f; of xi >= 12: %.1f, largest %.0f\n"
+      "              x-profile amplitude   %.3f  (k = %d; a uniform gas gives %.3f)\n"
+      "              plug centre           x amplitude %.2f d (%d swings), z %.2f d (%d swings)\n"
+      "              largest aggregate     %.3f  of the particles\n"
+      "              z-profile waves       rms %.3f, two-peak frames %.2f\n",
+      e.isolated_fraction, e.free_fraction, e.gas_phi, e.gas_fraction, e.dense_fraction, e.phi_pmax, e.phi_pmax_all,
+      e.q6_hcp.weight, e.q6_hcp.sharpness, e.q6_fcc.weight, e.q6_fcc.sharpness, e.z_dense, e.z12_fraction, e.z_mean,
+      e.z_gas, e.shell.r_min, e.shell.z_mean, e.shell.z_width, e.shell.z_dense, e.shell.second_peak,
+      e.crystalline_fraction, e.fcc_fraction, e.hcp_fraction, e.solid_clusters, e.largest_solid_cluster,
+      e.xi12_clusters, e.largest_xi12_cluster, e.x_amplitude, e.x_mode, e.x_noise, e.plug.x.amplitude, e.plug.x.swings,
+      e.plug.z.amplitude, e.plug.z.swings, e.largest_aggregate, e.wave_amplitude, e.two_peak_frames);
   out += buf;
   const char* lead = "  decisions   ";
   for (const Decision& d : c.decisions()) {
-    out += lead + d.question + "? " + (d.answer() ? "yes" : "no") + (d.conjunction ? "" : " (either)") + "\n";
+    out += std::string(lead) + (d.part ? "  part: " : "") + d.question + "? " + (d.answer() ? "yes" : "no") +
+           (d.conjunction ? "" : " (either)") + "\n";
     for (const Criterion& k : d.criteria) out += "                " + criterion_text(k) + "\n";
     lead = "              ";
   }
@@ -143,8 +151,14 @@ void parameters_json(io::JsonWriter& j, const RunParameters& p, const Evidence& 
   reals(j, {{"A_d", p.amplitude_d},
             {"phi", p.filling_fraction},
             {"eps", p.restitution},
+            {"eps_pair", p.restitution_pair},
+            {"eps_wall", p.restitution_wall},
             {"hamaker", p.hamaker},
+            {"h0", p.h0},
+            {"U0", p.U0},
+            {"shift_c", p.shift_c},
             {"g", p.gravity}});
+  text(j, "damping_mass", p.damping_mass);
   j.key("seed");
   j.value(p.seed);
   text(j, "protocol", protocol.empty() ? p.init_mode : protocol);
@@ -193,6 +207,7 @@ void evidence_json(io::JsonWriter& j, const Evidence& e, const PlugMotion& motio
   j.begin_object();
   reals(j, {{"isolated_fraction", e.isolated_fraction},
             {"gas_phi", e.gas_phi},
+            {"free_fraction", e.free_fraction},
             {"gas_fraction", e.gas_fraction},
             {"dense_fraction", e.dense_fraction},
             {"phi_pmax", e.phi_pmax},
@@ -242,6 +257,8 @@ void decisions_json(io::JsonWriter& j, const PhaseClassifier& c) {
     j.key("answer");
     j.value(d.answer());
     text(j, "combine", d.conjunction ? "all" : "any");
+    j.key("part");
+    j.value(d.part);
     real(j, "robustness", d.robustness);
     j.key("criteria");
     j.begin_array();
@@ -301,10 +318,20 @@ void run_classify(const ClassifyCommand& o) {
   io::protect_input(o.input);
   for (const std::string& out : {o.output, o.csv})
     if (!out.empty()) io::refuse_input_as_output(out);
+  if (o.series > 0) {
+    if (o.json || !o.csv.empty()) fail("--series", "writes a CSV of its own; --json and --csv do not apply");
+    LabelSeries series(options, o.series);
+    series.compute(o.input);
+    if (series.windows().empty()) fail(o.input, "no window of the series holds a frame");
+    emit(series.csv(), o.output);
+    return;
+  }
   RunClassifier run(options);
   run.compute(o.input);
   if (o.strict && run.steadiness().checked && !run.steadiness().steady)
     fail(o.input, "not steady (--strict): " + run.steadiness().drifting.front());
+  if (o.strict && run.classifier().phase() == Phase::undecided)
+    fail(o.input, "undecided (--strict): " + run.classifier().remarks().front());
   for (const std::string& w : run.warnings()) log::warn(o.input + ": " + w);
   if (!o.csv.empty()) {
     PhaseTable row;
@@ -321,9 +348,10 @@ void run_classify(const ClassifyCommand& o) {
 
 void add_classify_command(CLI::App& app) {
   auto o = std::make_shared<ClassifyCommand>();
-  CLI::App* cmd = app.add_subcommand(
-      "classify", "phase label of a run (cluster, RCP-G, PC-G, L-G, homogeneous-gas, homogeneous-liquid, "
-                  "traveling-wave) from its last steady frames, with evidence and margin (docs/phases.md)");
+  CLI::App* cmd =
+      app.add_subcommand("classify",
+                         "phase label of a run (cluster, RCP-G, PC-G, L-G, homogeneous-gas, homogeneous-liquid, "
+                         "traveling-wave) from its last steady frames, with evidence and margin (docs/phases.md)");
   cmd->add_option("input", o->input, "H5MD trajectory")->required();
   add_classify_options(*cmd, o->classify);
   cmd->add_flag("--json", o->json, "JSON instead of text");
@@ -333,7 +361,12 @@ void add_classify_command(CLI::App& app) {
                   "initial-state protocol to record (random, anneal, swap; default: the run's init mode)");
   cmd->add_option("--start-amplitude", o->start_amplitude,
                   "A/d of the run whose frame started this one (anneal, swap), for the swap test of table");
-  cmd->add_flag("--strict", o->strict, "refuse (exit 1) a run whose energies never became steady");
+  cmd->add_option("--series", o->series,
+                  "the label over time: classify windows of SERIES seconds along the run, one CSV row each "
+                  "(label, margin, evidence; scripts/plot_label_series.py draws it)")
+      ->check(usage::positive());
+  cmd->add_flag("--strict", o->strict,
+                "refuse (exit 1) a run whose energies never became steady, or whose evidence fits no phase");
   cmd->add_flag("-q,--quiet", o->quiet, "no report on stdout (with --csv); warnings stay");
   cmd->callback([o] { run_classify(*o); });
 }

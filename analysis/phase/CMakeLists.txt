@@ -8,6 +8,7 @@ granvdw_family(phase
     energy_scale.cpp
     first_shell.cpp
     frame_spacing.cpp
+    label_series.cpp
     phase_classifier.cpp
     phase_evidence.cpp
     phase_table.cpp

@@ -1,21 +1,30 @@
 #pragma once
 // The phase label of a run from its evidence (physics.md section 6, thesis
 // chapter 4; every criterion, its reason and its thesis source in
-// docs/phases.md). A short decision tree:
+// docs/phases.md). A short decision list:
 //
-//   packed?     dense_fraction >= dense_min and z_dense >= packed_z_min
-//               and phi_pmax >= packed_phi_min          (a plug or cluster; Z >= 6)
-//     gas?        gas_phi >= gas_phi_min                 (the q6 = 0 / N_b = 0 peak; no: cluster)
+//   cohesive?   z_dense >= contact_z_min (held by contacts), and either
+//               dense_fraction >= dense_min or largest_aggregate >= aggregate_share_min
+//     gas?        gas_phi >= gas_phi_min and free_fraction >= free_fraction_min
+//                 no: cluster (whatever its packing: a young aggregate is loose)
 //     crystal?    q6_sharpness >= q6_sharp_min and phi_pmax >= crystal_phi_min
 //                 and z12_fraction >= z12_min: PC-G, else RCP-G
 //   separated?  x_amplitude >= max(x_amplitude_min, noise_factor x_noise)
-//               and dense_fraction >= dense_min: L-G
+//     liquid part?  dense_fraction >= dense_min, and gas?: L-G, else undecided
+//   dominated?  largest_aggregate >= aggregate_share_min: undecided (a network too loose for an aggregate)
 //   wave?       wave_amplitude >= wave_amplitude_min and two_peak_frames >= wave_frames_min
-//   liquid?     gr_second_peak >= liquid_gr_peak_min  or  z_shell_width >= liquid_z_width_min
-//               homogeneous-liquid, else homogeneous-gas
+//   liquid?     (gr_second_peak >= liquid_gr_peak_min or z_shell_width >= liquid_z_width_min)
+//               and dense_fraction >= liquid_dense_min: homogeneous-liquid, else homogeneous-gas
+//
+// Consistency by construction (each a test): no "-G" label without a gas;
+// no "homogeneous" label for a state one aggregate dominates or whose
+// x-profile stands above the gas's noise; "cluster" for a cohesive state
+// without gas; a liquid only where most particles are at liquid density and
+// x is uniform. Evidence that fits no phase (a modulation along x without a
+// dense part or without a gas) is "undecided", never a guess.
 //
 // L-G is the liquid-gas coexistence of the non-cohesive system (thesis 3.2),
-// whose dense part never reaches random close packing.
+// whose dense part is held by no contact network.
 //
 // Margin: each criterion's signed relative distance to its threshold,
 // (value - threshold) / threshold for ">=" (the other way round for "<"),
@@ -32,10 +41,19 @@
 
 namespace granvdw {
 
-enum class Phase { cluster, rcp_gas, pc_gas, liquid_gas, homogeneous_gas, homogeneous_liquid, traveling_wave };
+enum class Phase {
+  cluster,
+  rcp_gas,
+  pc_gas,
+  liquid_gas,
+  homogeneous_gas,
+  homogeneous_liquid,
+  traveling_wave,
+  undecided
+};
 
 // "cluster", "RCP-G", "PC-G", "L-G", "homogeneous-gas", "homogeneous-liquid",
-// "traveling-wave".
+// "traveling-wave", "undecided".
 const char* to_string(Phase p);
 
 struct Criterion {
@@ -49,8 +67,11 @@ struct Decision {
   std::string question;  // "cluster", "separated", ...
   bool conjunction = true;
   std::vector<Criterion> criteria;
-  double robustness = 0;  // signed, >= 0 when the answer is yes
+  double robustness = 0;     // signed, >= 0 when the answer is yes
   std::size_t deciding = 0;  // the criterion whose distance is the robustness
+  // A part of a composite decision (shown in reports; the composite, not the
+  // part, counts for the margin).
+  bool part = false;
   bool answer() const { return robustness >= 0; }
 };
 
@@ -72,7 +93,11 @@ class PhaseClassifier {
   const std::vector<std::string>& remarks() const { return remarks_; }
 
  private:
-  bool decide(std::string question, bool conjunction, std::vector<Criterion> criteria);
+  bool decide(std::string question, bool conjunction, std::vector<Criterion> criteria, bool part = false);
+  Phase cohesive_phase(const Evidence& e);
+  Phase dispersed_phase(const Evidence& e);
+  bool has_gas(const Evidence& e);
+  void add_remarks(const Evidence& e);
 
   PhaseThresholds t_;
   Phase phase_ = Phase::homogeneous_gas;

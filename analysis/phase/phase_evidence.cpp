@@ -14,9 +14,7 @@ constexpr double kMaxCount = kCountBins - 0.5;
 // The q6 reference values of hcp and fcc (thesis table 2.2).
 constexpr double kHcpQ6 = 0.485, kFccQ6 = 0.575;
 
-double ratio(std::uint64_t a, std::uint64_t b) {
-  return b ? static_cast<double>(a) / static_cast<double>(b) : NAN;
-}
+double ratio(std::uint64_t a, std::uint64_t b) { return b ? static_cast<double>(a) / static_cast<double>(b) : NAN; }
 
 std::size_t bins_along(double length, double d, std::size_t at_least) {
   return std::max(at_least, static_cast<std::size_t>(std::lround(length / d)));
@@ -77,7 +75,7 @@ void PhaseEvidence::reset() {
   shell_.reset();
   plug_.reset();
   frames_ = particles_ = 0;
-  gas_ = isolated_ = dense_ = crystalline_ = fcc_ = z12_ = 0;
+  gas_ = isolated_ = free_ = dense_ = crystalline_ = fcc_ = z12_ = 0;
   z_sum_ = z_gas_sum_ = z_dense_sum_ = 0;
   largest_aggregate_sum_ = largest_solid_sum_ = solid_count_sum_ = 0;
   largest_xi12_sum_ = xi12_count_sum_ = 0;
@@ -134,7 +132,10 @@ void PhaseEvidence::accumulate(const Frame& frame, const FrameAnalysis& analysis
       }
     } else {
       open_volume_ += volume[i];
-      if (z[i] == 0) gas_volume_ += particle_volume;
+      if (z[i] == 0) {
+        gas_volume_ += particle_volume;
+        ++free_;
+      }
     }
     z_.add(static_cast<double>(z[i]));
     xi_.add(static_cast<double>(xi[i]));
@@ -202,6 +203,7 @@ Evidence PhaseEvidence::evidence() const {
   const double f = static_cast<double>(frames_);
   e.isolated_fraction = ratio(isolated_, all);
   e.gas_phi = open_volume_ > 0 ? gas_volume_ / open_volume_ : 0;
+  e.free_fraction = ratio(free_, all);
   e.gas_fraction = ratio(gas_, all);
   e.dense_fraction = ratio(dense_, all);
   e.phi_pmax = phi_loc_.highest_peak(t_.phi_dense, 1).value_or(NAN);

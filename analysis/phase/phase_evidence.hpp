@@ -66,20 +66,21 @@ struct Evidence {
   // The gas.
   double isolated_fraction = 0;  // N_b = 0, of all particles (the q6 = 0 peak)
   double gas_phi = 0;            // N_b = 0 outside the dense part, filling the non-dense volume
+  double free_fraction = 0;      // N_b = 0 outside the dense part, of all particles (the gas's count)
   double gas_fraction = 0;       // in aggregates of fewer than aggregate_min
   // The dense part.
   double dense_fraction = 0;
-  double phi_pmax = 0;              // highest peak of the phi_loc distribution at >= phi_dense
-  double phi_pmax_all = 0;          // highest peak of the whole phi_loc distribution
+  double phi_pmax = 0;                        // highest peak of the phi_loc distribution at >= phi_dense
+  double phi_pmax_all = 0;                    // highest peak of the whole phi_loc distribution
   double z_gas = 0, z_dense = 0, z_mean = 0;  // mean Z (r_c) of the aggregate gas, dense part, all
-  double z12_fraction = 0;          // of the dense part, Z >= z_crystal
+  double z12_fraction = 0;                    // of the dense part, Z >= z_crystal
   Q6Peak q6_hcp, q6_fcc;
   double q6_sharpness = 0;
-  double crystalline_fraction = 0;  // solid-like (xi >= xi_min) share of the dense part
-  double fcc_fraction = 0, hcp_fraction = 0;  // of the crystalline dense particles
+  double crystalline_fraction = 0;                       // solid-like (xi >= xi_min) share of the dense part
+  double fcc_fraction = 0, hcp_fraction = 0;             // of the crystalline dense particles
   double solid_clusters = 0, largest_solid_cluster = 0;  // >= 2 particles, frame means
   double xi12_clusters = 0, largest_xi12_cluster = 0;
-  double largest_aggregate = 0;     // fraction of the particles, frame mean
+  double largest_aggregate = 0;  // fraction of the particles, frame mean
   // g(r) and Z to its first minimum; the width of that Z only where g(r)
   // dips below shell_g_max there (a first shell), else 0.
   FirstShellResult shell;
@@ -128,7 +129,7 @@ class PhaseEvidence {
   SolidClusters aggregates_, xi12_;
   std::vector<std::uint8_t> mask_, dense_mask_;
   std::size_t frames_ = 0, particles_ = 0;
-  std::uint64_t gas_ = 0, isolated_ = 0, dense_ = 0, crystalline_ = 0, fcc_ = 0, z12_ = 0;
+  std::uint64_t gas_ = 0, isolated_ = 0, free_ = 0, dense_ = 0, crystalline_ = 0, fcc_ = 0, z12_ = 0;
   std::uint64_t z_sum_ = 0, z_gas_sum_ = 0, z_dense_sum_ = 0;
   std::uint64_t largest_aggregate_sum_ = 0, largest_solid_sum_ = 0, solid_count_sum_ = 0;
   std::uint64_t largest_xi12_sum_ = 0, xi12_count_sum_ = 0;

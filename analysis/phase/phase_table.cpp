@@ -17,23 +17,93 @@
 namespace granvdw {
 namespace {
 
-const std::vector<std::string> kColumns = {
-    "path", "A_d", "phi", "eps", "hamaker", "g", "seed", "protocol", "start_A_d", "N",
-    "label", "margin", "nearest", "metastable", "swap_test", "steady", "steady_step", "frames", "first_step",
-    "last_step", "isolated_fraction", "gas_phi", "gas_fraction", "dense_fraction", "phi_pmax", "phi_pmax_all",
-    "q6_hcp_weight", "q6_hcp_sharpness", "q6_fcc_weight", "q6_fcc_sharpness", "q6_sharpness",
-    "crystalline_fraction", "fcc_fraction", "hcp_fraction", "z_gas", "z_dense", "z_mean", "z12_fraction",
-    "r_gmin", "z_gmin_mean", "z_gmin_width", "z_shell_width", "gr_second_peak", "x_amplitude", "x_mode",
-    "largest_aggregate", "solid_clusters", "largest_solid_cluster", "xi12_clusters", "largest_xi12_cluster",
-    "plug_x_amplitude", "plug_z_amplitude", "plug_oscillates", "wave_amplitude", "two_peak_frames", "warnings"};
+const std::vector<std::string> kColumns = {"path",
+                                           "A_d",
+                                           "phi",
+                                           "eps",
+                                           "hamaker",
+                                           "g",
+                                           "h0",
+                                           "U0",
+                                           "shift_c",
+                                           "damping_mass",
+                                           "eps_pair",
+                                           "eps_wall",
+                                           "seed",
+                                           "protocol",
+                                           "start_A_d",
+                                           "N",
+                                           "label",
+                                           "margin",
+                                           "nearest",
+                                           "metastable",
+                                           "swap_test",
+                                           "steady",
+                                           "steady_step",
+                                           "frames",
+                                           "first_step",
+                                           "last_step",
+                                           "isolated_fraction",
+                                           "gas_phi",
+                                           "free_fraction",
+                                           "gas_fraction",
+                                           "dense_fraction",
+                                           "phi_pmax",
+                                           "phi_pmax_all",
+                                           "q6_hcp_weight",
+                                           "q6_hcp_sharpness",
+                                           "q6_fcc_weight",
+                                           "q6_fcc_sharpness",
+                                           "q6_sharpness",
+                                           "crystalline_fraction",
+                                           "fcc_fraction",
+                                           "hcp_fraction",
+                                           "z_gas",
+                                           "z_dense",
+                                           "z_mean",
+                                           "z12_fraction",
+                                           "r_gmin",
+                                           "z_gmin_mean",
+                                           "z_gmin_width",
+                                           "z_shell_width",
+                                           "gr_second_peak",
+                                           "x_amplitude",
+                                           "x_mode",
+                                           "largest_aggregate",
+                                           "solid_clusters",
+                                           "largest_solid_cluster",
+                                           "xi12_clusters",
+                                           "largest_xi12_cluster",
+                                           "plug_x_amplitude",
+                                           "plug_z_amplitude",
+                                           "plug_oscillates",
+                                           "wave_amplitude",
+                                           "two_peak_frames",
+                                           "warnings"};
 
 // What the Markdown table shows, with its heading.
-const std::vector<std::pair<const char*, const char*>> kMarkdown = {
-    {"A_d", "A/d"}, {"phi", "phi"}, {"eps", "eps"}, {"hamaker", "hamaker (J)"}, {"g", "g"}, {"seed", "seed"},
-    {"protocol", "protocol"}, {"label", "label"}, {"margin", "margin"}, {"metastable", "metastable"},
-    {"swap_test", "swap test"}, {"steady", "steady"}, {"gas_phi", "phi gas"}, {"phi_pmax", "phi_pmax"},
-    {"phi_pmax_all", "phi_pmax all"}, {"q6_sharpness", "q6 sharp"}, {"z_dense", "Z dense"},
-    {"z_gmin_mean", "Z g(r) min"}, {"largest_xi12_cluster", "largest xi12"}, {"plug_oscillates", "oscillates"}};
+const std::vector<std::pair<const char*, const char*>> kMarkdown = {{"A_d", "A/d"},
+                                                                    {"phi", "phi"},
+                                                                    {"eps", "eps"},
+                                                                    {"hamaker", "hamaker (J)"},
+                                                                    {"g", "g"},
+                                                                    {"h0", "h0 (m)"},
+                                                                    {"damping_mass", "damping"},
+                                                                    {"seed", "seed"},
+                                                                    {"protocol", "protocol"},
+                                                                    {"label", "label"},
+                                                                    {"margin", "margin"},
+                                                                    {"metastable", "metastable"},
+                                                                    {"swap_test", "swap test"},
+                                                                    {"steady", "steady"},
+                                                                    {"gas_phi", "phi gas"},
+                                                                    {"phi_pmax", "phi_pmax"},
+                                                                    {"phi_pmax_all", "phi_pmax all"},
+                                                                    {"q6_sharpness", "q6 sharp"},
+                                                                    {"z_dense", "Z dense"},
+                                                                    {"z_gmin_mean", "Z g(r) min"},
+                                                                    {"largest_xi12_cluster", "largest xi12"},
+                                                                    {"plug_oscillates", "oscillates"}};
 
 // Empty for NaN: a missing number.
 std::string number(double v) {
@@ -91,7 +161,7 @@ std::vector<std::string> split_csv(const std::string& line, const std::string& w
 // Sort key of a row; missing numbers sort last.
 std::vector<double> sort_key(const PhaseTable::Row& r) {
   std::vector<double> k;
-  for (const char* c : {"eps", "hamaker", "g", "phi", "A_d", "seed"}) {
+  for (const char* c : {"eps", "hamaker", "h0", "shift_c", "g", "phi", "A_d", "seed"}) {
     const double v = parse(r[PhaseTable::column(c)]);
     k.push_back(std::isnan(v) ? INFINITY : v);
   }
@@ -101,10 +171,10 @@ std::vector<double> sort_key(const PhaseTable::Row& r) {
 std::string markdown_cell(const std::string& name, const std::string& value) {
   const double v = parse(value);
   if (name == "label" || name == "protocol" || name == "metastable" || name == "swap_test" || name == "steady" ||
-      name == "seed" || name == "plug_oscillates" || std::isnan(v))
+      name == "damping_mass" || name == "seed" || name == "plug_oscillates" || std::isnan(v))
     return value;
   char buf[32];
-  std::snprintf(buf, sizeof buf, name == "hamaker" ? "%.2g" : "%.3g", v);
+  std::snprintf(buf, sizeof buf, name == "hamaker" || name == "h0" || name == "U0" ? "%.2g" : "%.3g", v);
   return buf;
 }
 
@@ -131,6 +201,12 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol, doub
   set("eps", number(p.restitution));
   set("hamaker", number(p.hamaker));
   set("g", number(p.gravity));
+  set("h0", number(p.h0));
+  set("U0", number(p.U0));
+  set("shift_c", number(p.shift_c));
+  set("damping_mass", p.damping_mass);
+  set("eps_pair", number(p.restitution_pair));
+  set("eps_wall", number(p.restitution_wall));
   set("seed", p.seed >= 0 ? integer(p.seed) : "");
   set("protocol", protocol.empty() ? p.init_mode : protocol);
   set("start_A_d", number(start_amplitude));
@@ -146,6 +222,7 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol, doub
   set("last_step", integer(run.frame_steps().back()));
   set("isolated_fraction", number(e.isolated_fraction));
   set("gas_phi", number(e.gas_phi));
+  set("free_fraction", number(e.free_fraction));
   set("gas_fraction", number(e.gas_fraction));
   set("dense_fraction", number(e.dense_fraction));
   set("phi_pmax", number(e.phi_pmax));
@@ -177,9 +254,9 @@ void PhaseTable::add(const RunClassifier& run, const std::string& protocol, doub
   set("plug_x_amplitude", number(e.plug.x.amplitude));
   set("plug_z_amplitude", number(e.plug.z.amplitude));
   set("plug_oscillates", e.plug.x.oscillates && e.plug.z.oscillates ? "x,z"
-                         : e.plug.x.oscillates                     ? "x"
-                         : e.plug.z.oscillates                     ? "z"
-                                                                   : "no");
+                         : e.plug.x.oscillates                      ? "x"
+                         : e.plug.z.oscillates                      ? "z"
+                                                                    : "no");
   set("wave_amplitude", number(e.wave_amplitude));
   set("two_peak_frames", number(e.two_peak_frames));
   std::string w;
@@ -205,8 +282,8 @@ void PhaseTable::read_csv(const std::string& path) {
     if (line.empty()) continue;
     const std::vector<std::string> fields = split_csv(line, path + ":" + std::to_string(ln));
     if (fields.size() != where.size())
-      fail(path + ":" + std::to_string(ln), std::to_string(fields.size()) + " fields under a header of " +
-                                                std::to_string(where.size()));
+      fail(path + ":" + std::to_string(ln),
+           std::to_string(fields.size()) + " fields under a header of " + std::to_string(where.size()));
     Row r(kColumns.size());
     for (std::size_t i = 0; i < fields.size(); ++i) r[where[i]] = fields[i];
     rows_.push_back(std::move(r));
@@ -222,7 +299,8 @@ void PhaseTable::finish() {
   const std::size_t label = column("label"), meta = column("metastable"), swap = column("swap_test");
   const auto key = [&](const Row& r, const std::string& amplitude) {
     std::vector<std::string> k{amplitude};
-    for (const char* c : {"phi", "eps", "hamaker", "g", "seed"}) k.push_back(r[column(c)]);
+    for (const char* c : {"phi", "eps", "hamaker", "h0", "shift_c", "damping_mass", "g", "seed"})
+      k.push_back(r[column(c)]);
     return k;
   };
   const auto point = [&](const Row& r) { return key(r, r[column("A_d")]); };
@@ -296,7 +374,7 @@ void PhaseTable::write_markdown(const std::string& path, const std::string& appe
 }
 
 std::vector<PhaseTable::Boundary> PhaseTable::rcp_pc_boundary() const {
-  using Key = std::tuple<double, double, double, double>;  // eps, phi, hamaker, g
+  using Key = std::tuple<double, double, double, double>;                     // eps, phi, hamaker, g
   std::map<Key, std::pair<std::vector<double>, std::vector<double>>> groups;  // RCP-G, PC-G amplitudes
   for (const Row& r : rows_) {
     const std::string& l = r[column("label")];

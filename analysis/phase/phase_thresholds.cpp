@@ -1,7 +1,7 @@
 #include "phase/phase_thresholds.hpp"
 
-#include <cmath>
 #include <toml++/toml.h>
+#include <cmath>
 
 #include "granvdw/error.hpp"
 #include "io/number_format.hpp"
@@ -31,15 +31,18 @@ const std::vector<Field>& fields() {
       {"plug_concentration_min", &PhaseThresholds::plug_concentration_min},
       {"profile_modes", nullptr, &PhaseThresholds::profile_modes},
       {"wave_peak", &PhaseThresholds::wave_peak},
-      {"dense_min", &PhaseThresholds::dense_min},
-      {"packed_z_min", &PhaseThresholds::packed_z_min},
-      {"packed_phi_min", &PhaseThresholds::packed_phi_min},
       {"gas_phi_min", &PhaseThresholds::gas_phi_min},
+      {"free_fraction_min", &PhaseThresholds::free_fraction_min},
+      {"contact_z_min", &PhaseThresholds::contact_z_min},
+      {"dense_min", &PhaseThresholds::dense_min},
+      {"aggregate_share_min", &PhaseThresholds::aggregate_share_min},
+      {"packed_phi_min", &PhaseThresholds::packed_phi_min},
       {"q6_sharp_min", &PhaseThresholds::q6_sharp_min},
       {"crystal_phi_min", &PhaseThresholds::crystal_phi_min},
       {"z12_min", &PhaseThresholds::z12_min},
       {"x_amplitude_min", &PhaseThresholds::x_amplitude_min},
       {"noise_factor", &PhaseThresholds::noise_factor},
+      {"liquid_dense_min", &PhaseThresholds::liquid_dense_min},
       {"liquid_gr_peak_min", &PhaseThresholds::liquid_gr_peak_min},
       {"liquid_z_width_min", &PhaseThresholds::liquid_z_width_min},
       {"wave_amplitude_min", &PhaseThresholds::wave_amplitude_min},
@@ -84,9 +87,12 @@ PhaseThresholds load_thresholds(const std::string& path, PhaseThresholds t) {
   for (const auto& [key, node] : root) {
     const std::string name(key.str()), where = path + ": " + name;
     const Field& f = field(name, path);
-    if (auto v = node.value_exact<double>()) set(t, f, *v, where);
-    else if (auto i = node.value_exact<std::int64_t>()) set(t, f, static_cast<double>(*i), where);
-    else fail(where, "expected a number");
+    if (auto v = node.value_exact<double>())
+      set(t, f, *v, where);
+    else if (auto i = node.value_exact<std::int64_t>())
+      set(t, f, static_cast<double>(*i), where);
+    else
+      fail(where, "expected a number");
   }
   return t;
 }

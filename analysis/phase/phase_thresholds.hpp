@@ -13,35 +13,38 @@ namespace granvdw {
 
 struct PhaseThresholds {
   // What the evidence counts.
-  double phi_dense = 0.3;     // dense part: phi_loc >= phi_dense (the dense mode of physics.md 5)
-  int aggregate_min = 10;     // gas_fraction: particles in aggregates of fewer than this many
-  double q6_fcc_hcp = 0.53;   // a solid-like particle is fcc above this q6, hcp below
-  double q6_peak_window = 0.02;  // a q6 peak: the dense part's q6 within this of 0.485 / 0.575...
-  double q6_peak_weight_min = 0.05;  // ...holding at least this share of the dense part
-  int z_crystal = 11;         // z12_fraction: dense particles with Z >= z_crystal (Z ~ 12)
-  double rdf_max = 2.5;       // g(r) range (diameters, clipped to the box)
-  double rdf_min_search = 1.6;  // the first minimum of g(r) is sought up to this r (diameters)
-  double shell_g_max = 1.0;   // a first shell: g(r) dips below this at its first minimum
-  double swing_min = 1.0;     // plug motion: a swing is a retreat of at least this (diameters)
+  double phi_dense = 0.3;               // dense part: phi_loc >= phi_dense (the dense mode of physics.md 5)
+  int aggregate_min = 10;               // gas_fraction: particles in aggregates of fewer than this many
+  double q6_fcc_hcp = 0.53;             // a solid-like particle is fcc above this q6, hcp below
+  double q6_peak_window = 0.02;         // a q6 peak: the dense part's q6 within this of 0.485 / 0.575...
+  double q6_peak_weight_min = 0.05;     // ...holding at least this share of the dense part
+  int z_crystal = 11;                   // z12_fraction: dense particles with Z >= z_crystal (Z ~ 12)
+  double rdf_max = 2.5;                 // g(r) range (diameters, clipped to the box)
+  double rdf_min_search = 1.6;          // the first minimum of g(r) is sought up to this r (diameters)
+  double shell_g_max = 1.0;             // a first shell: g(r) dips below this at its first minimum
+  double swing_min = 1.0;               // plug motion: a swing is a retreat of at least this (diameters)
   double plug_concentration_min = 0.3;  // x motion only of a dense part this concentrated in x
-  int profile_modes = 4;      // Fourier modes k = 1..profile_modes of the x profile
-  double wave_peak = 1.5;     // a z-profile peak rises above this multiple of the mean
+  int profile_modes = 4;                // Fourier modes k = 1..profile_modes of the x profile
+  double wave_peak = 1.5;               // a z-profile peak rises above this multiple of the mean
 
   // The decisions.
-  double dense_min = 0.1;             // a packing needs at least this fraction in the dense part...
-  double packed_z_min = 6;            // ...a mean Z (r_c) of the dense part at or above this...
-  double packed_phi_min = 0.58;       // ...and a dense-mode phi_pmax at or above this
-  double gas_phi_min = 1e-3;          // gas (N_b = 0) filling fraction outside the dense part: coexistence
-  double q6_sharp_min = 0.5;          // a q6 peak is sharp when it stands this far above its flanks
-  double crystal_phi_min = 0.69;      // PC-G: dense-mode phi_pmax nearer 0.74 than 0.64...
-  double z12_min = 0.05;              // ...and this share of the dense part at Z >= z_crystal
-  double x_amplitude_min = 0.2;       // x-profile amplitude at or above: separated along x...
-  double noise_factor = 4;            // ...and above this multiple of a uniform gas's amplitude
-  double liquid_gr_peak_min = 0.2;    // homogeneous: a second g(r) peak of this height: liquid...
-  double liquid_z_width_min = 2.0;    // ...or a Z distribution (to a first-shell minimum) this wide
-  double wave_amplitude_min = 0.3;    // z-profile rms fluctuation at or above: a moving wave...
-  double wave_frames_min = 0.5;       // ...and two or more z peaks in at least this fraction of frames
-  int swings_min = 2;                 // the plug oscillates: at least this many swings
+  double gas_phi_min = 1e-3;         // a gas: N_b = 0 filling fraction outside the dense part at least...
+  double free_fraction_min = 0.02;   // ...and at least this share of the particles free (N_b = 0, not dense)
+  double contact_z_min = 3.5;        // cohesive: the dense part held by contacts, mean Z (r_c) at least this...
+  double dense_min = 0.1;            // ...and at least this fraction in the dense part...
+  double aggregate_share_min = 0.5;  // ...or one contact network holding at least this share (never homogeneous)
+  double packed_phi_min = 0.58;      // below this dense-mode phi_pmax a cohesive state is "loose" (a remark)
+  double q6_sharp_min = 0.5;         // a q6 peak is sharp when it stands this far above its flanks
+  double crystal_phi_min = 0.69;     // PC-G: dense-mode phi_pmax nearer 0.74 than 0.64...
+  double z12_min = 0.05;             // ...and this share of the dense part at Z >= z_crystal
+  double x_amplitude_min = 0.2;      // x-profile amplitude at or above: separated along x...
+  double noise_factor = 4;           // ...and above this multiple of a uniform gas's amplitude
+  double liquid_dense_min = 0.7;     // homogeneous liquid: at least this share at liquid density (dense part)...
+  double liquid_gr_peak_min = 0.2;   // ...and a second g(r) peak of this height...
+  double liquid_z_width_min = 2.0;   // ...or a Z distribution (to a first-shell minimum) this wide
+  double wave_amplitude_min = 0.3;   // z-profile rms fluctuation at or above: a moving wave...
+  double wave_frames_min = 0.5;      // ...and two or more z peaks in at least this fraction of frames
+  int swings_min = 2;                // the plug oscillates: at least this many swings
 };
 
 // Integer-valued quantities (Z, xi) get one histogram bin per value 0..24,

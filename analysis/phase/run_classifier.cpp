@@ -7,8 +7,8 @@
 #include "frame.hpp"
 #include "granvdw/config.hpp"
 #include "granvdw/error.hpp"
-#include "granvdw/trajectory_reader.hpp"
 #include "granvdw/params.hpp"
+#include "granvdw/trajectory_reader.hpp"
 #include "phase/frame_spacing.hpp"
 #include "phase/steady_state.hpp"
 
@@ -77,7 +77,13 @@ RunParameters parameters_of(const Config& c) {
   r.amplitude_d = c.drive.amplitude;
   r.filling_fraction = p.system.filling_fraction;
   r.restitution = c.contact.restitution;
+  r.restitution_pair = p.contact.eps_pair;
+  r.restitution_wall = p.contact.eps_wall;
+  r.damping_mass = to_string(c.contact.damping_mass);
   r.hamaker = c.vdw.model == VdwModel::off ? 0 : c.vdw.hamaker;
+  r.h0 = c.vdw.h0;
+  r.shift_c = c.vdw.shift_c;
+  r.U0 = p.vdw.U0;
   r.gravity = c.gravity.g;
   r.seed = static_cast<std::int64_t>(c.init.seed);
   r.particles = p.system.n;
@@ -169,18 +175,32 @@ std::int64_t RunClassifier::spacing_steps(const TrajectoryReader& reader, const 
   return std::llround(options_.spacing_time / dt);
 }
 
-// The frames to pool: independent frames at or after the steady start.
+// The frames to pool: independent frames at or after the steady start (or
+// the given start), and not after the given end.
 std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& reader) {
-  const std::size_t nf = reader.n_frames();
-  const std::int64_t start = options_.from_step ? *options_.from_step
-                             : steadiness_.checked ? steadiness_.start_step
-                                                   : reader.step(0);
+  std::size_t nf = reader.n_frames();
+  const bool given = options_.from_step || options_.from_time;
+  std::int64_t start = options_.from_step    ? *options_.from_step
+                       : steadiness_.checked ? steadiness_.start_step
+                                             : reader.step(0);
+  if (options_.until_step || options_.until_time) {
+    while (nf > 0 && ((options_.until_step && reader.step(nf - 1) > *options_.until_step) ||
+                      (options_.until_time && reader.time(nf - 1) > *options_.until_time)))
+      --nf;
+    if (nf == 0) fail(path_, "holds no frame before the end asked for (--until)");
+  }
+  if (options_.from_time) {
+    std::size_t i = 0;
+    while (i < nf && reader.time(i) < *options_.from_time) ++i;
+    start = i < nf ? reader.step(i) : reader.step(nf - 1) + 1;
+  }
   std::vector<std::int64_t> steps(nf);
   for (std::size_t i = 0; i < nf; ++i) steps[i] = reader.step(i);
   std::size_t first = nf;
   while (first > 0 && steps[first - 1] >= start) --first;
   char buf[320];
   if (first == nf) {
+    if (given) fail(path_, "holds no frame between the start and the end asked for (--from, --until)");
     std::snprintf(buf, sizeof buf, "no frame at or after step %lld; classified from the last frames",
                   static_cast<long long>(start));
     warnings_.emplace_back(buf);
@@ -198,12 +218,16 @@ std::vector<std::size_t> RunClassifier::pooled_frames(const TrajectoryReader& re
     warnings_.emplace_back(buf);
     chosen.clear();
     for (std::size_t i = begin; i < nf; ++i) chosen.push_back(i);
+    // The report states the spacing the pooled frames have, not the one asked for.
+    spacing_ = chosen.size() > 1 ? steps[chosen[1]] - steps[chosen[0]] : 0;
+    for (std::size_t k = 2; k < chosen.size(); ++k)
+      spacing_ = std::min(spacing_, steps[chosen[k]] - steps[chosen[k - 1]]);
   } else if (chosen.size() < options_.last && first > 0) {
     std::snprintf(buf, sizeof buf, "only %zu frames at or after step %lld are %lld or more steps apart (asked for %zu)",
                   chosen.size(), static_cast<long long>(start), static_cast<long long>(spacing_), options_.last);
     warnings_.emplace_back(buf);
   }
-  if (!steadiness_.checked && !options_.from_step)
+  if (!steadiness_.checked && !given)
     warnings_.emplace_back("no energy series: steady state not checked; classified from " +
                            std::to_string(chosen.size()) + " frames at the end");
   return chosen;

@@ -25,14 +25,18 @@ namespace granvdw {
 
 // From the run's stored configuration; NaN / empty where the file has none.
 struct RunParameters {
-  double amplitude_d = NAN;      // A/d
+  double amplitude_d = NAN;  // A/d
   // N (pi/6) d^3 / (lx ly L) of the run's N: runs started from another
   // run's frame store N, not the phi that gave it, so only this form
   // compares equal between the protocols of a sweep point.
   double filling_fraction = NAN;
-  double restitution = NAN;
-  double hamaker = NAN;          // J, 0 when vdw.model = "off"
-  double gravity = NAN;          // m/s^2
+  double restitution = NAN;                               // contact.restitution as configured
+  double restitution_pair = NAN, restitution_wall = NAN;  // what the dashpots give a pair and a wall
+  std::string damping_mass;                               // "reduced" or "particle" (contact_law.hpp)
+  double hamaker = NAN;                                   // J, 0 when vdw.model = "off"
+  double h0 = NAN, shift_c = NAN;  // m, 1: the well's inner cut-off and the shifted force's shape
+  double U0 = NAN;                 // J, the well depth
+  double gravity = NAN;            // m/s^2
   std::int64_t seed = -1;
   std::int64_t particles = 0;
   std::string init_mode, vdw_model;
@@ -49,12 +53,15 @@ struct RunParameters {
 // steady part are pooled instead, with a warning that they are not
 // independent.
 struct ClassifyOptions {
-  std::size_t last = 20;                  // frames to pool, at most
-  std::optional<std::int64_t> spacing;    // steps between pooled frames, at least
-  double spacing_time = 1.0;              // s, when `spacing` is not given
-  std::size_t min_frames = 3;             // fewer independent frames: fall back, warn
-  std::optional<std::int64_t> from_step;  // overrides the detected steady start
-  std::optional<double> diameter;         // for files that do not store it (m)
+  std::size_t last = 20;                   // frames to pool, at most
+  std::optional<std::int64_t> spacing;     // steps between pooled frames, at least
+  double spacing_time = 1.0;               // s, when `spacing` is not given
+  std::size_t min_frames = 3;              // fewer independent frames: fall back, warn
+  std::optional<std::int64_t> from_step;   // overrides the detected steady start
+  std::optional<double> from_time;         // s, the same as a time (the frames' own clock)
+  std::optional<std::int64_t> until_step;  // pool no frame after this step...
+  std::optional<double> until_time;        // ...or after this time (s)
+  std::optional<double> diameter;          // for files that do not store it (m)
   PhaseThresholds thresholds;
   AnalysisSettings analysis;
 };
@@ -62,8 +69,8 @@ struct ClassifyOptions {
 struct Steadiness {
   bool checked = false;  // the file has energy series to test
   bool steady = false;
-  std::int64_t start_step = 0;          // where the steady part begins
-  std::vector<std::string> drifting;    // "potential energy still drifting ..." lines
+  std::int64_t start_step = 0;        // where the steady part begins
+  std::vector<std::string> drifting;  // "potential energy still drifting ..." lines
 };
 
 class RunClassifier {

@@ -8,6 +8,18 @@ that both programs are driven from one source of parameters.
 import math
 import tomllib
 
+# granvdw-sim's defaults (common/include/granvdw/config.hpp) for every key a
+# configuration may leave out.
+DEFAULTS = {
+    "particles": {"diameter": 70e-6, "density": 8900.0},
+    "contact": {"stiffness": 0.5, "restitution": 0.9, "damping_mass": "reduced"},
+    "vdw": {"model": "shifted", "hamaker": 8.0e-20, "h0": 2e-10, "shift_c": 100.0},
+    "box": {"lx": 160.0, "ly": 20.0, "lz": 18.5},
+    "drive": {"amplitude": 0.46, "frequency": 50.0},
+    "run": {"dt": 1e-6},
+    "neighbor": {"skin": 0.1},
+}
+
 
 class Model:
     def __init__(self, config_path, overrides=()):
@@ -19,13 +31,21 @@ class Model:
             if not name or not value:
                 raise SystemExit(f"--set {item}: expected section.key=value")
             c.setdefault(section, {})[name] = tomllib.loads(f"v = {value}")["v"]
+        for section, keys in DEFAULTS.items():
+            for name, value in keys.items():
+                c.setdefault(section, {}).setdefault(name, value)
 
         self.d = c["particles"]["diameter"]
         self.density = c["particles"]["density"]
         self.m = self.density * math.pi * self.d**3 / 6
         self.k = c["contact"]["stiffness"]
         self.eps = c["contact"]["restitution"]
-        self.mu_pair = dashpot_from_restitution(self.eps, self.m / 2, self.k)
+        # The dashpot convention (contact_law.hpp): "particle" converts eps
+        # with the particle mass, one mu for pairs and walls.
+        damping = c["contact"]["damping_mass"]
+        if damping not in ("reduced", "particle"):
+            raise SystemExit(f"contact.damping_mass = {damping!r}: expected \"reduced\" or \"particle\"")
+        self.mu_pair = dashpot_from_restitution(self.eps, self.m / 2 if damping == "reduced" else self.m, self.k)
         eps_w = c["contact"].get("wall_restitution")
         self.mu_wall = self.mu_pair if eps_w is None else dashpot_from_restitution(eps_w, self.m, self.k)
 

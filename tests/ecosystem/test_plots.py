@@ -54,6 +54,23 @@ class Plots(unittest.TestCase):
     def tearDownClass(cls):
         cls._dir.cleanup()
 
+    def test_label_series_bands_and_evidence_in_seconds(self):
+        import h5py
+        series = os.path.join(self._dir.name, "labels.csv")
+        with h5py.File(self.traj, "r") as f:
+            t = f["particles/all/position/time"][()]
+        analyze(["classify", self.traj, "--series", str((t[-1] - t[0]) / 2), "--spacing", "0", "-o", series])
+        fig = figure_of("plot_label_series", [series])
+        band, frac, phi = fig.axes[:3]
+        self.assertEqual(phi.get_xlabel(), "time (s)")
+        with open(series) as f:
+            rows = len(f.readlines()) - 1
+        self.assertGreaterEqual(rows, 2)
+        self.assertEqual(len(band.collections), rows)  # one band per window
+        self.assertEqual([t.get_text() for t in band.get_yticklabels()], ["labels"])
+        self.assertIn("free particles (gas)", [t.get_text() for t in frac.get_legend().get_texts()])
+        self.assertEqual({t.get_text().strip() for t in phi.texts}, {"RCP", "crystal"})
+
     def test_phi_loc_time_in_seconds_with_named_references(self):
         fig = figure_of("plot_phi_loc_time", [self.obs])
         ax_e, ax_p = fig.axes[:2]

@@ -192,6 +192,68 @@ class SimulatedRun(TempDirTest):
             np.testing.assert_array_equal(rows["solid"], rows["xi"] >= 6)
             np.testing.assert_array_equal(rows["q6"][rows["Z"] == 0], 0)
 
+    def test_from_and_until_bound_the_pooled_frames(self):
+        with h5py.File(self.trajectory, "r") as f:
+            steps = f["particles/all/position/step"][()]
+            times = f["particles/all/position/time"][()]
+        common = ["--json", "--spacing", "0", "--last", "20"]
+        j = json.loads(analyze(["classify", self.trajectory, "--from", steps[1], "--until", steps[3]] + common).stdout)
+        self.assertEqual(j["frame_steps"], [int(s) for s in steps[1:4]])
+        # The same bounds as times, in seconds.
+        j = json.loads(analyze(["classify", self.trajectory, "--from", f"{times[2]:.9g}s",
+                                "--until", f"{times[4]:.9g}s"] + common).stdout)
+        self.assertEqual(j["frame_steps"], [int(s) for s in steps[2:5]])
+        p = analyze(["classify", self.trajectory, "--from", f"{times[-1] * 2}s"], check=False)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("no frame between the start and the end", p.stderr)
+        p = analyze(["classify", self.trajectory, "--until", "ten"], check=False)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("a time in seconds", p.stderr)
+
+    def test_label_series_rows_are_the_labels_of_their_windows(self):
+        with h5py.File(self.trajectory, "r") as f:
+            times = f["particles/all/position/time"][()]
+        window = (times[-1] - times[0]) / 2
+        out = self.path("series.csv")
+        analyze(["classify", self.trajectory, "--series", window, "--spacing", "0", "-o", out])
+        with open(out) as f:
+            header = f.readline().strip().split(",")
+            rows = [dict(zip(header, line.strip().split(","))) for line in f]
+        self.assertEqual(header[:8], ["t_start_s", "t_end_s", "first_step", "last_step", "frames", "label",
+                                      "margin", "nearest"])
+        self.assertEqual(len(rows), 3)  # windows end on the last frame: 2 whole ones and the start
+        self.assertAlmostEqual(float(rows[-1]["t_end_s"]), times[-1], delta=1e-9)
+        for r in rows:
+            j = json.loads(analyze(["classify", self.trajectory, "--json", "--spacing", "0",
+                                    "--from", r["first_step"], "--until", r["last_step"]]).stdout)
+            self.assertEqual(j["label"], r["label"])
+            self.assertAlmostEqual(j["margin"], float(r["margin"]), delta=1e-4)
+            self.assertAlmostEqual(j["evidence"]["largest_aggregate"], float(r["largest_aggregate"]), delta=1e-4)
+
+    def test_the_model_travels_with_the_file(self):
+        j = json.loads(analyze(["classify", self.trajectory, "--json"]).stdout)["parameters"]
+        with h5py.File(self.trajectory, "r") as f:
+            derived = dict(f["parameters/derived"].attrs)
+        self.assertEqual(derived["damping_mass"].decode() if isinstance(derived["damping_mass"], bytes)
+                         else derived["damping_mass"], "reduced")
+        self.assertEqual(j["damping_mass"], "reduced")
+        self.assertEqual(j["h0"], 2e-10)
+        self.assertEqual(j["shift_c"], 100)
+        # U0 = H d/(12 h0) - H/6 (docs/model.md), in the file and in the report.
+        u0 = 8e-20 * D / (12 * 2e-10) - 8e-20 / 6
+        self.assertAlmostEqual(derived["U0"] / u0, 1, delta=1e-12)
+        self.assertAlmostEqual(j["U0"] / u0, 1, delta=1e-12)
+        self.assertEqual(j["eps_pair"], 0.9)
+        self.assertAlmostEqual(derived["restitution_wall"], j["eps_wall"], delta=1e-12)
+        self.assertAlmostEqual(j["eps_wall"], 0.928, delta=1e-3)
+        table = self.path("t.csv")
+        analyze(["table", self.trajectory, "-o", table])
+        with open(table) as f:
+            row = dict(zip(f.readline().strip().split(","), f.readline().strip().split(",")))
+        self.assertEqual(row["damping_mass"], "reduced")
+        self.assertAlmostEqual(float(row["U0"]) / u0, 1, delta=1e-9)
+        self.assertEqual(float(row["h0"]), 2e-10)
+
     def test_results_do_not_depend_on_the_thread_count(self):
         one, two = self.path("1.csv"), self.path("2.csv")
         analyze(["particles", self.trajectory, "--frames", "::2", "-o", one, "--threads", "1"])

@@ -21,7 +21,7 @@
 
 namespace granvdw::packing {
 
-struct Region {  // in the frame's units (m)
+struct Region {   // in the frame's units (m)
   double x0, x1;  // x0 = x1 = 0: all of x (periodic)
   double z0, z1;  // centres stay within [z0 + d/2, z1 - d/2]
 };
@@ -43,7 +43,15 @@ struct SoftSpheres {
         xhi(periodic_x ? f.box.lx : r.x1 - 0.5 * d),
         zlo(r.z0 + 0.5 * d),
         zhi(r.z1 - 0.5 * d),
-        x(n), y(n), z(n), vx(n, 0), vy(n, 0), vz(n, 0), fx(n), fy(n), fz(n) {}
+        x(n),
+        y(n),
+        z(n),
+        vx(n, 0),
+        vy(n, 0),
+        vz(n, 0),
+        fx(n),
+        fy(n),
+        fz(n) {}
 
   // The pair list has a skin of 0.2 d: it is rebuilt once a particle has
   // moved 0.1 d since the last build.
@@ -214,6 +222,61 @@ inline Frame crystal_plug(Frame lattice, double lx) {
   lattice.box.zhi = *zmax + 0.5 * d;
   lattice.box.lx = lx;
   return lattice;
+}
+
+// A fluid's particles touch only in passing, but a minimised packing below
+// phi_J keeps a contact network (Z within 1.01 d of 2-3, where a liquid at
+// phi ~ 0.45 has ~0.5). Stretching the box and every position by s about
+// the bottom wall opens each contact to a gap of (s - 1) d: built at
+// phi s^3 in a box of 1/s the size, the result fills the box at phi with
+// the structure of a dense random fluid and no contact.
+inline void expand(Frame& f, double s) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    f.x[i] *= s;
+    f.y[i] *= s;
+    f.z[i] = f.box.zlo + (f.z[i] - f.box.zlo) * s;
+  }
+  f.box.lx *= s;
+  f.box.ly *= s;
+  f.box.zhi = f.box.zlo + (f.box.zhi - f.box.zlo) * s;
+}
+
+// Two density peaks running towards each other across the gap and through
+// each other (thesis 3.2), uniform in x and y, over a uniform background;
+// `moving` false: the same peaks at rest. 1200 particles in a 40 d x 10 d x
+// 18.5 d box, eight frames, no two centres closer than 1.02 d (a
+// non-cohesive wave has no contacts to speak of).
+inline std::vector<Frame> wave_frames(bool moving) {
+  std::vector<Frame> frames;
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double d = 70e-6, L = 18.5 * d;
+  for (int k = 0; k < 8; ++k) {
+    Frame f;
+    f.diameter = d;
+    f.box = {40 * d, 10 * d, 0, L};
+    const double s = moving ? k / 8.0 : 0;
+    const double c[3] = {L * (0.2 + 0.6 * s), L * (0.8 - 0.6 * s), -1};
+    std::normal_distribution<double> g(0, 0.05 * L);
+    for (int i = 0; i < 1200;) {
+      const double x = f.box.lx * u(rng), y = f.box.ly * u(rng);
+      const double z = std::clamp(c[i % 3] < 0 ? L * u(rng) : c[i % 3] + g(rng), 0.5 * d, L - 0.5 * d);
+      bool free = true;
+      for (std::size_t j = 0; j < f.size() && free; ++j) {
+        double dx = x - f.x[j], dy = y - f.y[j];
+        const double dz = z - f.z[j];
+        f.box.minimum_image(dx, dy);
+        free = dx * dx + dy * dy + dz * dz >= 1.02 * 1.02 * d * d;
+      }
+      if (!free) continue;
+      f.x.push_back(x);
+      f.y.push_back(y);
+      f.z.push_back(z);
+      ++i;
+    }
+    frames.push_back(f);
+  }
+  return frames;
 }
 
 }  // namespace granvdw::packing

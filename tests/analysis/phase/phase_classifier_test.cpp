@@ -59,12 +59,11 @@ Result classify(const std::vector<Frame>& frames, const PhaseThresholds& t = {})
       "fcc %.3f/%.2f Z dense %.2f z12 %.3f xtal %.3f | g(r) min %.2f d: Z %.2f width %.2f, 2nd peak %.3f | "
       "clusters %.1f largest %.0f xi12 %.1f largest %.0f | x amp %.3f (noise %.3f) wave %.3f two-peak %.2f | "
       "plug x %.2f (%d) z %.2f (%d)\n",
-      to_string(c.phase()), c.margin(), c.nearest().quantity.c_str(), e.isolated_fraction, e.gas_phi,
-      e.dense_fraction, e.phi_pmax, e.phi_pmax_all, e.q6_hcp.weight, e.q6_hcp.sharpness, e.q6_fcc.weight,
-      e.q6_fcc.sharpness, e.z_dense, e.z12_fraction, e.crystalline_fraction, e.shell.r_min, e.shell.z_mean,
-      e.shell.z_width, e.shell.second_peak, e.solid_clusters, e.largest_solid_cluster, e.xi12_clusters,
-      e.largest_xi12_cluster, e.x_amplitude, e.x_noise, e.wave_amplitude, e.two_peak_frames, e.plug.x.amplitude,
-      e.plug.x.swings, e.plug.z.amplitude, e.plug.z.swings);
+      to_string(c.phase()), c.margin(), c.nearest().quantity.c_str(), e.isolated_fraction, e.gas_phi, e.dense_fraction,
+      e.phi_pmax, e.phi_pmax_all, e.q6_hcp.weight, e.q6_hcp.sharpness, e.q6_fcc.weight, e.q6_fcc.sharpness, e.z_dense,
+      e.z12_fraction, e.crystalline_fraction, e.shell.r_min, e.shell.z_mean, e.shell.z_width, e.shell.second_peak,
+      e.solid_clusters, e.largest_solid_cluster, e.xi12_clusters, e.largest_xi12_cluster, e.x_amplitude, e.x_noise,
+      e.wave_amplitude, e.two_peak_frames, e.plug.x.amplitude, e.plug.x.swings, e.plug.z.amplitude, e.plug.z.swings);
   return {e, c.phase(), c.margin(), c.nearest().quantity};
 }
 
@@ -136,7 +135,7 @@ TEST(PhaseSynthetic, RandomClosePackedPlugPlusGasIsRcpG) {
   EXPECT_GT(r.margin, 0.1);
   EXPECT_NEAR(r.evidence.phi_pmax, 0.66, 0.03);
   EXPECT_LT(r.evidence.crystalline_fraction, 0.15);
-  EXPECT_GT(r.evidence.z_dense, 6.5);  // thesis: Z peak 7-9
+  EXPECT_GT(r.evidence.z_dense, 6.5);       // thesis: Z peak 7-9
   EXPECT_LT(r.evidence.q6_sharpness, 0.3);  // a broad q6 distribution
   EXPECT_LT(r.evidence.z12_fraction, 0.05);
   // Z to the first minimum of g(r) counts beyond the contacts.
@@ -179,45 +178,23 @@ TEST(PhaseSynthetic, UniformGasIsHomogeneousGas) {
 }
 
 TEST(PhaseSynthetic, DenseUniformPackingIsHomogeneousLiquid) {
-  const Result r = classify({jammed_box(30, 6, 7, 0, 0, 7, 0.45, 5)});
+  const double s = 1.03;  // every contact opened to a gap of 0.03 d (packings.hpp, expand)
+  Frame f = jammed_box(30 / s, 6 / s, 7 / s, 0, 0, 7 / s, 0.45 * s * s * s, 5);
+  packing::expand(f, s);
+  const Result r = classify({f});
   EXPECT_EQ(r.phase, Phase::homogeneous_liquid);
   EXPECT_GT(r.margin, 0.1);
 }
 
-// Two density peaks running towards each other across the gap and through
-// each other (thesis 3.2), uniform in x and y, over a uniform background.
-std::vector<Frame> waves(bool moving) {
-  std::vector<Frame> frames;
-  std::mt19937_64 rng(6);
-  std::uniform_real_distribution<double> u(0, 1);
-  const double L = 18.5 * kD;
-  for (int k = 0; k < 8; ++k) {
-    Frame f;
-    f.diameter = kD;
-    f.box = {40 * kD, 10 * kD, 0, L};
-    const double s = moving ? k / 8.0 : 0;
-    const double c[3] = {L * (0.2 + 0.6 * s), L * (0.8 - 0.6 * s), -1};
-    std::normal_distribution<double> g(0, 0.035 * L);
-    for (int i = 0; i < 1200; ++i) {
-      f.x.push_back(f.box.lx * u(rng));
-      f.y.push_back(f.box.ly * u(rng));
-      const double z = c[i % 3] < 0 ? L * u(rng) : c[i % 3] + g(rng);
-      f.z.push_back(std::clamp(z, 0.5 * kD, L - 0.5 * kD));
-    }
-    frames.push_back(f);
-  }
-  return frames;
-}
-
 TEST(PhaseSynthetic, CounterPropagatingPeaksAreTravelingWave) {
-  const Result r = classify(waves(true));
+  const Result r = classify(packing::wave_frames(true));
   EXPECT_EQ(r.phase, Phase::traveling_wave);
   EXPECT_GT(r.margin, 0.1);
 }
 
 TEST(PhaseSynthetic, StandingPeaksAreNoWave) {
   // The same two peaks at rest: two peaks in every frame, no fluctuation.
-  const Result r = classify(waves(false));
+  const Result r = classify(packing::wave_frames(false));
   EXPECT_NE(r.phase, Phase::traveling_wave);
   EXPECT_DOUBLE_EQ(r.evidence.two_peak_frames, 1.0);
   EXPECT_LT(r.evidence.wave_amplitude, 0.05);

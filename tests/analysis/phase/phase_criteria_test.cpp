@@ -130,8 +130,8 @@ TEST(PhaseCriteria, ZAtTheFirstMinimumOfGr) {
   // Known packings: the first shell is 6 (simple cubic), 8 (bcc), 12 (fcc)
   // neighbours in the bulk; the wall layers have fewer, exactly as within
   // 1.01 d of the perfect lattice.
-  for (const Frame& f : {lattice::simple_cubic({6, 6, 5}, kD), lattice::bcc({5, 5, 4}, kD),
-                         lattice::fcc({4, 4, 4}, kD)}) {
+  for (const Frame& f :
+       {lattice::simple_cubic({6, 6, 5}, kD), lattice::bcc({5, 5, 4}, kD), lattice::fcc({4, 4, 4}, kD)}) {
     FrameAnalysis a;
     a.compute(f);
     double z = 0;
@@ -233,7 +233,7 @@ TEST(PhaseCriteria, IndependentFramesAreSpacedFromTheEnd) {
   const std::vector<std::int64_t> steps = {0, 5000, 10000, 15000, 20000, 25000, 30000};
   EXPECT_EQ(spaced_frames(steps, 0, 10000, 20), (std::vector<std::size_t>{0, 2, 4, 6}));
   EXPECT_EQ(spaced_frames(steps, 0, 12000, 20), (std::vector<std::size_t>{0, 3, 6}));  // 30000, 15000, 0
-  EXPECT_EQ(spaced_frames(steps, 3, 10000, 20), (std::vector<std::size_t>{4, 6}));  // steady from frame 3
+  EXPECT_EQ(spaced_frames(steps, 3, 10000, 20), (std::vector<std::size_t>{4, 6}));     // steady from frame 3
   EXPECT_EQ(spaced_frames(steps, 0, 0, 3), (std::vector<std::size_t>{4, 5, 6}));
   EXPECT_EQ(spaced_frames(steps, 0, 5000, 2), (std::vector<std::size_t>{5, 6}));
   EXPECT_TRUE(spaced_frames(steps, 7, 0, 3).empty());
@@ -245,8 +245,10 @@ Evidence plug(double q6_sharpness, double phi_pmax) {
   e.frames = 1;
   e.particles = 10000;
   e.gas_phi = 0.02;
+  e.free_fraction = 0.2;
+  e.largest_aggregate = 0.75;
   e.dense_fraction = 0.8;
-  e.z_dense = 9;
+  e.z_dense = 7;
   e.phi_pmax = phi_pmax;
   e.q6_sharpness = q6_sharpness;
   e.z12_fraction = 0.3;
@@ -259,15 +261,20 @@ TEST(PhaseDecisions, MarginIsTheSmallestRelativeDistance) {
   PhaseClassifier c;
   c.compute(plug(0.3, 0.64));
   EXPECT_EQ(c.phase(), Phase::rcp_gas);
-  // packed? min((0.8 - 0.1)/0.1, (9 - 6)/6, (0.64 - 0.58)/0.58); gas? (0.02 - 1e-3)/1e-3;
+  // contacts? (7 - 3.5)/3.5 = 1; extent? either max((0.8 - 0.1)/0.1, (0.75 - 0.5)/0.5) = 7; so cohesive? 1;
+  // gas? min((0.02 - 1e-3)/1e-3, (0.2 - 0.02)/0.02) = 9;
   // crystal? min((0.3 - 0.5)/0.5, (0.64 - 0.69)/0.69, (0.3 - 0.05)/0.05) = -0.4.
-  ASSERT_EQ(c.decisions().size(), 3u);
-  EXPECT_DOUBLE_EQ(c.decisions()[0].robustness, (0.64 - 0.58) / 0.58);
-  EXPECT_DOUBLE_EQ(c.decisions()[1].robustness, (0.02 - 1e-3) / 1e-3);
-  EXPECT_DOUBLE_EQ(c.decisions()[2].robustness, -0.4);
-  EXPECT_DOUBLE_EQ(c.margin(), (0.64 - 0.58) / 0.58);  // the packed? decision
-  EXPECT_EQ(c.nearest().quantity, "phi_pmax");
-  EXPECT_EQ(c.nearest().threshold_name, "packed_phi_min");
+  ASSERT_EQ(c.decisions().size(), 5u);
+  EXPECT_TRUE(c.decisions()[0].part);
+  EXPECT_DOUBLE_EQ(c.decisions()[0].robustness, 1);
+  EXPECT_DOUBLE_EQ(c.decisions()[1].robustness, 7);
+  EXPECT_DOUBLE_EQ(c.decisions()[2].robustness, 1);
+  EXPECT_FALSE(c.decisions()[2].part);
+  EXPECT_DOUBLE_EQ(c.decisions()[3].robustness, 9);
+  EXPECT_DOUBLE_EQ(c.decisions()[4].robustness, -0.4);
+  EXPECT_DOUBLE_EQ(c.margin(), 0.4);
+  EXPECT_EQ(c.nearest().quantity, "q6_sharpness");
+  EXPECT_EQ(c.nearest().threshold_name, "q6_sharp_min");
   EXPECT_TRUE(c.remarks().empty());
 
   c.compute(plug(0.8, 0.74));
@@ -279,12 +286,15 @@ TEST(PhaseDecisions, ThesisOrderOfTheQuestions) {
   // No gas beside a packing: a cluster, however crystalline.
   Evidence e = plug(0.9, 0.74);
   e.gas_phi = 0;
+  e.free_fraction = 0;
   PhaseClassifier c;
   c.compute(e);
   EXPECT_EQ(c.phase(), Phase::cluster);
-  // Z below 6 in the dense part: no packing, whatever the gas.
+  // No contact network (Z far below a packing's) and no dominant aggregate:
+  // not cohesive, whatever the gas.
   e = plug(0.9, 0.74);
-  e.z_dense = 4;
+  e.z_dense = 1;
+  e.largest_aggregate = 0.05;
   c.compute(e);
   EXPECT_EQ(c.phase(), Phase::liquid_gas);  // still modulated along x
   e.x_amplitude = 0.01;
@@ -297,6 +307,9 @@ TEST(PhaseDecisions, ThesisOrderOfTheQuestions) {
   e.z_shell_width = 2.5;  // or a wide Z distribution to a first-shell minimum
   c.compute(e);
   EXPECT_EQ(c.phase(), Phase::homogeneous_liquid);
+  e.dense_fraction = 0.2;  // but most particles at gas density: no liquid fills the box
+  c.compute(e);
+  EXPECT_EQ(c.phase(), Phase::homogeneous_gas);
 }
 
 TEST(PhaseDecisions, NucleiInAnRcpPlugAreRemarked) {
@@ -313,10 +326,132 @@ TEST(PhaseDecisions, ThresholdsMoveTheLabel) {
   PhaseClassifier c(t);
   c.compute(plug(0.8, 0.68));
   EXPECT_EQ(c.phase(), Phase::pc_gas);
-  t.packed_phi_min = 0.7;
+  t.contact_z_min = 8;
   PhaseClassifier strict(t);
   strict.compute(plug(0.8, 0.68));
   EXPECT_EQ(strict.phase(), Phase::liquid_gas);
+}
+
+// The consistency rules of phase_classifier.hpp, over a grid of evidence
+// that spans every branch: whatever the numbers, a label never contradicts
+// the evidence it rests on.
+TEST(PhaseConsistency, NoLabelContradictsItsEvidence) {
+  const PhaseThresholds t;
+  PhaseClassifier c(t);
+  std::size_t cases = 0;
+  std::vector<std::size_t> seen(8, 0);
+  for (double free : {0.0, 0.005, 0.05, 0.4})
+    for (double largest : {0.01, 0.3, 0.6, 0.995, 1.0})
+      for (double z : {0.5, 2.0, 4.7, 6.5, 11.0})
+        for (double phi : {double(NAN), 0.52, 0.59, 0.64, 0.745})
+          for (double dense : {0.0, 0.05, 0.3, 0.9})
+            for (double x : {0.005, 0.03, 0.1, 0.5})
+              for (double second : {0.0, 0.4}) {
+                Evidence e;
+                e.frames = 3;
+                e.particles = 5000;
+                e.free_fraction = free;
+                e.gas_phi = free * 0.3;
+                e.largest_aggregate = largest;
+                e.z_dense = z;
+                e.phi_pmax = phi;
+                e.dense_fraction = dense;
+                e.x_amplitude = x;
+                e.x_noise = 0.0125;
+                e.shell.second_peak = second;
+                e.q6_sharpness = phi > 0.7 ? 0.8 : 0.2;
+                e.z12_fraction = phi > 0.7 ? 0.2 : 0.01;
+                c.compute(e);
+                ++cases;
+                const Phase p = c.phase();
+                ++seen[static_cast<std::size_t>(p)];
+                const bool gas = e.gas_phi >= t.gas_phi_min && free >= t.free_fraction_min;
+                const std::string where = std::string(to_string(p)) + " for free " + std::to_string(free) +
+                                          " largest " + std::to_string(largest) + " Z " + std::to_string(z) +
+                                          " phi_pmax " + std::to_string(phi) + " dense " + std::to_string(dense) +
+                                          " x " + std::to_string(x);
+                // No coexistence without a gas beside the dense part.
+                if (p == Phase::rcp_gas || p == Phase::pc_gas || p == Phase::liquid_gas) {
+                  EXPECT_TRUE(gas) << where;
+                }
+                // Nothing homogeneous that one aggregate holds together, or that is modulated along x.
+                if (p == Phase::homogeneous_gas || p == Phase::homogeneous_liquid) {
+                  EXPECT_LT(largest, t.aggregate_share_min) << where;
+                  EXPECT_LT(x, std::max(t.x_amplitude_min, t.noise_factor * e.x_noise)) << where;
+                }
+                // One contact network of nearly everything and no gas: a cluster, whatever its packing.
+                if (largest >= 0.9 && z >= t.contact_z_min && !gas) {
+                  EXPECT_EQ(p, Phase::cluster) << where;
+                }
+                if (p == Phase::cluster) {
+                  EXPECT_FALSE(gas) << where;
+                }
+                // A liquid fills the box: most particles at liquid density.
+                if (p == Phase::homogeneous_liquid) {
+                  EXPECT_GE(dense, t.liquid_dense_min) << where;
+                }
+                // A coexistence of the cohesive kind has a plug held by contacts.
+                if (p == Phase::rcp_gas || p == Phase::pc_gas) {
+                  EXPECT_GE(z, t.contact_z_min) << where;
+                }
+              }
+  EXPECT_EQ(cases, 4u * 5 * 5 * 5 * 4 * 4 * 2);
+  // The grid reaches every label but the wave (no z-profile evidence here).
+  for (Phase p : {Phase::cluster, Phase::rcp_gas, Phase::pc_gas, Phase::liquid_gas, Phase::homogeneous_gas,
+                  Phase::homogeneous_liquid, Phase::undecided})
+    EXPECT_GT(seen[static_cast<std::size_t>(p)], 0u) << to_string(p);
+}
+
+// The three states of the issue that the old packing gate mislabelled.
+TEST(PhaseConsistency, BoxSpanningAggregatesWithoutGasAreClusters) {
+  PhaseClassifier c;
+  Evidence e;
+  e.frames = 3;
+  e.particles = 4500;
+  // A porous aggregate of every particle (Z 4.7, phi_pmax 0.58): once L-G.
+  e.largest_aggregate = 1.0;
+  e.z_dense = 4.7;
+  e.phi_pmax = 0.58;
+  e.dense_fraction = 0.6;
+  e.x_amplitude = 0.4;
+  e.x_noise = 0.013;
+  c.compute(e);
+  EXPECT_EQ(c.phase(), Phase::cluster);
+  // Gas 0.5 %, largest aggregate 0.995, x amplitude 0.19: once homogeneous-liquid.
+  e.free_fraction = 0.005;
+  e.gas_phi = 0.002;
+  e.largest_aggregate = 0.995;
+  e.x_amplitude = 0.19;
+  e.shell.second_peak = 0.5;
+  c.compute(e);
+  EXPECT_EQ(c.phase(), Phase::cluster);
+  // Another code's cluster at phi_pmax 0.5755, Z 6.85: once homogeneous-liquid.
+  e.z_dense = 6.85;
+  e.phi_pmax = 0.5755;
+  c.compute(e);
+  EXPECT_EQ(c.phase(), Phase::cluster);
+  ASSERT_FALSE(c.remarks().empty());
+  EXPECT_NE(c.remarks()[0].find("loose"), std::string::npos);
+}
+
+TEST(PhaseConsistency, PlugsWhoseSurfaceFacesTheGasAreCoexistence) {
+  PhaseClassifier c;
+  // A young plug beside 45 % gas: phi_pmax 0.641, mean Z 5.16 (once L-G).
+  Evidence e = plug(0.2, 0.641);
+  e.z_dense = 5.16;
+  e.free_fraction = 0.45;
+  e.largest_aggregate = 0.5;
+  e.dense_fraction = 0.5;
+  c.compute(e);
+  EXPECT_EQ(c.phase(), Phase::rcp_gas);
+  // The crystallising plug: phi_pmax 0.745, Z 5.78, 12 % crystalline (once L-G).
+  e = plug(0.7, 0.745);
+  e.z_dense = 5.78;
+  e.free_fraction = 0.45;
+  e.largest_aggregate = 0.48;
+  e.z12_fraction = 0.08;
+  c.compute(e);
+  EXPECT_EQ(c.phase(), Phase::pc_gas);
 }
 
 }  // namespace

@@ -26,8 +26,7 @@ namespace granvdw {
 namespace {
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("granvdw_phase_" + std::to_string(::getpid()) + "_" + name))
+  return (std::filesystem::temp_directory_path() / ("granvdw_phase_" + std::to_string(::getpid()) + "_" + name))
       .string();
 }
 
@@ -54,7 +53,7 @@ TEST(PhaseThresholds, FileAndFlagsOverrideDefaults) {
   const PhaseThresholds back = load_thresholds(path);
   EXPECT_EQ(to_toml(back), to_toml(t));
   const auto values = threshold_values(t);
-  ASSERT_EQ(values.size(), 27u);
+  ASSERT_EQ(values.size(), 30u);
   EXPECT_EQ(values[0].first, "phi_dense");
   const auto gas = std::find_if(values.begin(), values.end(), [](const auto& v) { return v.first == "gas_phi_min"; });
   ASSERT_NE(gas, values.end());
@@ -204,7 +203,8 @@ TEST(PhaseTable, MarksMetastablePointsAndFindsTheBoundary) {
   t.write_markdown(md, "fit: none");
   const std::string text = read_file(md);
   EXPECT_NE(text.find("| A/d | phi |"), std::string::npos);
-  EXPECT_NE(text.find("| 0.4 | 0.16 | 0.9 | 8e-20 | 0 | 1 | anneal | PC-G |"), std::string::npos);
+  EXPECT_NE(text.find("| 0.4 | 0.16 | 0.9 | 8e-20 | 0 |  |  | 1 | anneal | PC-G |"),
+            std::string::npos);  // h0, damping unknown
   EXPECT_NE(text.find("fit: none"), std::string::npos);
   for (const auto& p : {in, out, md}) std::filesystem::remove(p);
 }
@@ -230,11 +230,11 @@ TEST(PhaseTable, SwapIsItsOwnEvidenceNotMetastability) {
   std::map<std::string, std::pair<std::string, std::string>> r;  // metastable, swap_test
   for (std::size_t i = 0; i < t.size(); ++i)
     r[t.get(i, "A_d") + " " + t.get(i, "protocol")] = {t.get(i, "metastable"), t.get(i, "swap_test")};
-  EXPECT_EQ(r["0.35 random"], std::make_pair(std::string(), std::string()));  // no anneal run to compare
+  EXPECT_EQ(r["0.35 random"], std::make_pair(std::string(), std::string()));             // no anneal run to compare
   EXPECT_EQ(r["0.35 swap"], std::make_pair(std::string(), std::string("keeps-start")));  // irreversible
   EXPECT_EQ(r["0.35 crystal"].first, "");
   EXPECT_EQ(r["0.5 swap"].second, "follows-A");  // the RCP plug crystallised
-  EXPECT_EQ(r["0.5 random"].first, "no");          // random and anneal agree
+  EXPECT_EQ(r["0.5 random"].first, "no");        // random and anneal agree
   // The random runs still bracket the boundary: 0.35 RCP-G, 0.5 PC-G.
   const auto b = t.rcp_pc_boundary();
   ASSERT_EQ(b.size(), 1u);
