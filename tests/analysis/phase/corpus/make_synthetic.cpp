@@ -79,13 +79,14 @@ struct Case {
   Builder build;
 };
 
-std::vector<Case> cases() {
-  std::vector<Case> c;
-  auto jittered = [](Frame f, std::uint64_t s) {
-    std::mt19937_64 rng(s);
-    packing::jitter(f, 0.003 * kD, rng);
-    return f;
-  };
+// Thermal motion of a frame: 0.003 d, no contact at r_c = 1.01 d breaks.
+Frame jittered(Frame f, std::uint64_t s) {
+  std::mt19937_64 rng(s);
+  packing::jitter(f, 0.003 * kD, rng);
+  return f;
+}
+
+void add_plug_cases(std::vector<Case>& c) {
   // Crystal plugs beside a gas (PC-G): fcc, hcp, off-centre, across x = 0.
   for (const bool fcc : {true, false})
     c.push_back({std::string("syn-") + (fcc ? "fcc" : "hcp") + "-plug-gas", [=](std::uint64_t s) {
@@ -139,6 +140,9 @@ std::vector<Case> cases() {
                    add_gas(f, end + (cells == 1 ? 14 : 11), 43, 0.03, rng);
                    return f;
                  }});
+}
+
+void add_cluster_cases(std::vector<Case>& c) {
   // Clusters (no gas): a compact random packing spanning x, a lone compact
   // aggregate in a tall box, an fcc slab filling x, a loose porous one
   // (a packing with a third of it removed), two aggregates, and a packing
@@ -178,6 +182,9 @@ std::vector<Case> cases() {
                  add_gas(f, 25, 39, 0.005, rng);
                  return f;
                }});
+}
+
+void add_fluid_cases(std::vector<Case>& c) {
   // Homogeneous gases: dilute, at the thesis's phi = 0.16, and with dimers.
   for (const double phi : {0.05, 0.16})
     c.push_back({"syn-gas-phi" + std::string(phi < 0.1 ? "0.05" : "0.16"), [=](std::uint64_t s) {
@@ -234,6 +241,13 @@ std::vector<Case> cases() {
                  add_gas(f, 20, 40, 0.02, rng);
                  return f;
                }});
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  add_plug_cases(c);
+  add_cluster_cases(c);
+  add_fluid_cases(c);
   return c;
 }
 
