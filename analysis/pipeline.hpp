@@ -1,6 +1,6 @@
 #pragma once
 // The per-snapshot analysis that every granvdw-analyze command shares
-// (physics.md section 5). One neighbour list within r_c feeds the
+// (docs/model.md section 5). One neighbour list within r_c feeds the
 // coordination number Z, the Steinhardt order (q4, q6, w4, w6 and the
 // Lechner-Dellago q4bar, q6bar), the connection number xi, the solid-like
 // flag and the solid clusters; the Voronoi cells give the volume and phi_loc

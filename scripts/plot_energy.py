@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Energy time series of a run (physics.md section 5).
+"""Energy time series of a run (docs/model.md section 5).
 
     scripts/plot_energy.py RUN.h5 [--classify classify.json] -o energy
 

@@ -21,7 +21,7 @@ struct Checkpoint {
 };
 
 // Deepest a wall or a partner may press into a particle in any state the
-// model reaches (physics.md: k = 0.5 N/m; the driven gas stays far below).
+// model reaches (docs/model.md: k = 0.5 N/m; the driven gas stays far below).
 // Beyond it the soft-sphere model is meaningless: the time step or the
 // speeds are wrong. Shared by the checkpoint check and the runtime guard.
 inline constexpr double kMaxOverlap = 0.25;  // d

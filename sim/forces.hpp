@@ -1,6 +1,6 @@
 #pragma once
 // Force kernel: linear spring-dashpot contacts, Hamaker attraction, walls and
-// gravity over a half Verlet list, each pair evaluated once (physics.md 2.1-2.4).
+// gravity over a half Verlet list, each pair evaluated once (docs/model.md 2.1-2.4).
 // The laws themselves, with their sign convention and sources, are in
 // granvdw/contact_law.hpp and granvdw/vdw.hpp; this file only arranges them.
 #include <omp.h>
@@ -107,7 +107,7 @@ struct ForceBuffers {
 inline constexpr std::size_t kTermLanes = 4;
 
 // Forces F(r^n, u^n) with the dashpot velocity predicted as
-// u^n = v^{n-1/2} + dt/2 a^{n-1} (physics.md 3), in two passes. Pass 1
+// u^n = v^{n-1/2} + dt/2 a^{n-1} (docs/model.md 3), in two passes. Pass 1
 // (pair_forces) evaluates each pair once and stores its force by slot, and
 // charges the pair dashpots' power to the first partners. Pass 2
 // (gather_forces, for a range of particles) adds the walls and gives each

@@ -1,5 +1,5 @@
 #pragma once
-// Initial states (physics.md 4): random gas, crystal slab plus gas, or a
+// Initial states (docs/model.md 4): random gas, crystal slab plus gas, or a
 // frame of any H5MD file. All start at t = 0 with the bottom wall at z = 0.
 #include <random>
 #include <string>

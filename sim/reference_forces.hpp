@@ -23,7 +23,7 @@ struct ReferenceForces {
 };
 
 // Forces with the dashpots' velocity u^n = v^{n-1/2} + dt/2 a^{n-1}
-// (physics.md 3) from s.v and s.a; walls w; no gravity.
+// (docs/model.md 3) from s.v and s.a; walls w; no gravity.
 ReferenceForces reference_forces(const ForceField& ff, const State& s, const Walls& w, double dt);
 
 }  // namespace granvdw

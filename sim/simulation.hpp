@@ -1,6 +1,6 @@
 #pragma once
 // One run's dynamics: leapfrog form of position Verlet with the predicted
-// full-step velocity in the dashpots (physics.md 3), the vibrating walls and
+// full-step velocity in the dashpots (docs/model.md 3), the vibrating walls and
 // the Verlet list. Output and bookkeeping live elsewhere (run.hpp).
 #include <array>
 #include <cstdint>

@@ -2,7 +2,7 @@
 // Thermo output of a measured step n, assembled from the force kernel's
 // outputs apart from the step itself (as miniMD keeps thermo.cpp apart from
 // integrate.cpp). Energies use the full-step velocity
-// v^n = (v^{n-1/2} + v^{n+1/2})/2 = v^{n-1/2} + (dt/2) a^n (physics.md 3).
+// v^n = (v^{n-1/2} + v^{n+1/2})/2 = v^{n-1/2} + (dt/2) a^n (docs/model.md 3).
 #include <array>
 #include <cstdint>
 #include <vector>

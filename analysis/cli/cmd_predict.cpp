@@ -1,5 +1,5 @@
 // granvdw-analyze predict: the energy-scale map ln(T_g / U_vdw) over (A/d,
-// phi) of a configuration (thesis 3.3, fig. 3.5; physics.md section 6), to
+// phi) of a configuration (thesis 3.3, fig. 3.5; docs/model.md section 6), to
 // choose where to simulate.
 #include <cmath>
 #include <cstdio>

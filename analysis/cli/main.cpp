@@ -1,4 +1,4 @@
-// granvdw-analyze: the observables of physics.md section 5 from any H5MD
+// granvdw-analyze: the observables of docs/model.md section 5 from any H5MD
 // trajectory (docs/analysis.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>

@@ -21,7 +21,7 @@
 namespace granvdw {
 namespace {
 
-// Energies the simulator records at its thermo interval (physics.md section
+// Energies the simulator records at its thermo interval (docs/model.md section
 // 5); copied over the selected frames' step range when the input has them.
 constexpr const char* kThermo[] = {"kinetic_energy", "elastic_energy", "vdw_energy",
                                    "total_energy",   "wall_work",      "dissipated_energy"};

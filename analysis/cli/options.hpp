@@ -1,6 +1,6 @@
 #pragma once
 // The options every granvdw-analyze command shares: the trajectory, the frame
-// selection and the per-frame analysis settings (physics.md section 5).
+// selection and the per-frame analysis settings (docs/model.md section 5).
 #include <CLI/CLI.hpp>
 #include <array>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The observables of a run of frames (physics.md section 5), accumulated
+// The observables of a run of frames (docs/model.md section 5), accumulated
 // frame by frame from the per-frame analysis: per-frame series (global bond
 // order, mean Z and xi, solid fraction, clusters, phi_pmax, the first Fourier
 // mode of the x profile, the Voronoi volume check, ...), the distributions of

@@ -1,5 +1,5 @@
 #pragma once
-// Solid clusters (physics.md section 5): connected components of the
+// Solid clusters (docs/model.md section 5): connected components of the
 // solid-like particles under the neighbour relation. Ids run from 0 (the
 // largest cluster) in order of decreasing size; clusters of equal size are
 // ordered by their smallest particle index, so the numbering is a function of

@@ -1,7 +1,7 @@
 #pragma once
 // A fixed-range histogram accumulated over frames: the distribution of
 // phi_loc over the last steady snapshots, and its dense-mode peak phi_pmax
-// (physics.md section 5).
+// (docs/model.md section 5).
 //
 // Bins cover [lo, hi) with equal widths. Values below lo or at/above hi are
 // not dropped: they are counted as underflow and overflow, so a caller can

@@ -1,6 +1,6 @@
 #pragma once
 // Number density and filling fraction profiles along x or z, accumulated over
-// frames, with their Fourier modes (physics.md section 5): along x a plug
+// frames, with their Fourier modes (docs/model.md section 5): along x a plug
 // (phase separation) shows as a strong first mode, a homogeneous gas does not;
 // along z the profile shows the waves between the walls.
 //

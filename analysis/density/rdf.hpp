@@ -1,5 +1,5 @@
 #pragma once
-// Radial distribution function g(r) (thesis eq. 2.19, physics.md section 5),
+// Radial distribution function g(r) (thesis eq. 2.19, docs/model.md section 5),
 // accumulated over frames.
 //
 // Walls: distances use the minimum image in x and y and no images across z.

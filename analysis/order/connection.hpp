@@ -1,5 +1,5 @@
 #pragma once
-// ten Wolde-Frenkel connection number (physics.md section 5, thesis eq.
+// ten Wolde-Frenkel connection number (docs/model.md section 5, thesis eq.
 // 2.24-2.25): a bond i-j is "connected" when the q_6m of both ends are nearly
 // parallel, d_6(i,j) = Re sum_m q_6m(i) q_6m(j)* / (|q_6(i)| |q_6(j)|) > d_c
 // with |q_6| = sqrt(sum_m |q_6m|^2); xi(i) counts the connected bonds of i and

@@ -1,5 +1,5 @@
 #pragma once
-// Steinhardt bond-order parameters (physics.md section 5): per particle q_l,
+// Steinhardt bond-order parameters (docs/model.md section 5): per particle q_l,
 // w_l hat and the Lechner-Dellago average qbar_l; globally the bond-weighted
 // Q_l and W_l hat, over all particles or a subset (the bulk of a crystal, the
 // dense part of a plug).

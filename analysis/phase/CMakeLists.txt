@@ -1,4 +1,4 @@
-# Phase classification (physics.md section 6, docs/phases.md): evidence,
+# Phase classification (docs/model.md section 6, docs/phases.md): evidence,
 # steady-state test, criteria, the run classifier, the phase-diagram table,
 # the energy-scale map and the RCP-G/PC-G boundary fit (GSL's nonlinear
 # least squares); threshold files are TOML.

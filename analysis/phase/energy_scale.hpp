@@ -1,12 +1,12 @@
 #pragma once
-// Where to look for cohesion effects (thesis 3.3, eq. 3.4-3.7; physics.md
+// Where to look for cohesion effects (thesis 3.3, eq. 3.4-3.7; docs/model.md
 // section 6): the granular temperature the drive would sustain without
 // cohesion against the van der Waals well depth,
 //
 //   T_g = 2 Kn E_vib / (1 - eps^2),  E_vib = m (A omega)^2 / 2,
 //   Kn = l_m / L,  l_m = R / (6 phi),
 //
-// and U_vdw = U0 of physics.md 2.2. The interesting region is
+// and U_vdw = U0 of docs/model.md 2.2. The interesting region is
 // -1 <= ln(T_g / U_vdw) <= 1 (thesis fig. 3.5).
 #include <cstddef>
 #include <vector>

@@ -1,5 +1,6 @@
 #include "phase/label_series.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -30,7 +31,7 @@ void LabelSeries::compute(const std::string& path) {
   const auto count = static_cast<std::size_t>(std::floor((t_last - t_first) / window_ + 1e-9)) + 1;
   if (count > 100000) fail("--series", "the window is too short for this run: more than 1e5 windows");
   for (std::size_t k = count; k-- > 0;) {
-    const double t1 = t_last - static_cast<double>(k) * window_, t0 = t1 - window_;
+    const double t1 = t_last - static_cast<double>(k) * window_, t0 = std::max(t1 - window_, t_first);
     ClassifyOptions o = options_;
     // A small tolerance: frame times are sums of steps of dt.
     o.from_time = t0 + 1e-9 * window_;

@@ -10,7 +10,7 @@
 namespace granvdw {
 namespace {
 
-// Peak positions of the phi_loc distribution (physics.md 5): random close
+// Peak positions of the phi_loc distribution (docs/model.md 5): random close
 // packing and perfect fcc/hcp. Only used in remarks.
 constexpr double kRcpPhi = 0.64, kCrystalPhi = 0.7405;
 
@@ -152,7 +152,7 @@ void PhaseClassifier::add_remarks(const Evidence& e) {
     std::snprintf(buf, sizeof buf,
                   "loose: the aggregate holds %.0f%% of the particles but its dense part is not yet random close "
                   "packed (phi_pmax %.3f, mean Z %.2f within r_c): a young aggregate that compacts with time "
-                  "(physics.md 6)",
+                  "(docs/model.md 6)",
                   100 * e.largest_aggregate, e.phi_pmax, e.z_dense);
     remarks_.emplace_back(buf);
   }

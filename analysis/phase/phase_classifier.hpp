@@ -1,5 +1,5 @@
 #pragma once
-// The phase label of a run from its evidence (physics.md section 6, thesis
+// The phase label of a run from its evidence (docs/model.md section 6, thesis
 // chapter 4; every criterion, its reason and its thesis source in
 // docs/phases.md). A short decision list:
 //

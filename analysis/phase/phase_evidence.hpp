@@ -1,5 +1,5 @@
 #pragma once
-// What a phase label rests on (physics.md section 6, thesis chapter 4),
+// What a phase label rests on (docs/model.md section 6, thesis chapter 4),
 // pooled over the frames of a run's steady part: the averaged distributions
 // of phi_loc, q6, Z and xi, g(r), and the numbers read off them
 // (docs/phases.md gives each definition and its thesis source).
@@ -109,7 +109,7 @@ class PhaseEvidence {
   std::size_t frames() const { return frames_; }
   Evidence evidence() const;
 
-  // The averaged distributions (physics.md 5, thesis figs. 4.4-4.8).
+  // The averaged distributions (docs/model.md 5, thesis figs. 4.4-4.8).
   const Histogram& phi_loc() const { return phi_loc_; }
   const Histogram& q6() const { return q6_; }
   const Histogram& q6_dense() const { return q6_dense_; }

@@ -1,5 +1,5 @@
 #pragma once
-// Every number the phase classification rests on (physics.md section 6,
+// Every number the phase classification rests on (docs/model.md section 6,
 // docs/phases.md gives the reason for each default, with the thesis passage
 // it comes from). The first group fixes what the evidence counts, the second
 // where the decisions fall. A TOML file of `name = value` lines (all
@@ -13,7 +13,7 @@ namespace granvdw {
 
 struct PhaseThresholds {
   // What the evidence counts.
-  double phi_dense = 0.3;               // dense part: phi_loc >= phi_dense (the dense mode of physics.md 5)
+  double phi_dense = 0.3;               // dense part: phi_loc >= phi_dense (the dense mode of docs/model.md 5)
   int aggregate_min = 10;               // gas_fraction: particles in aggregates of fewer than this many
   double q6_fcc_hcp = 0.53;             // a solid-like particle is fcc above this q6, hcp below
   double q6_peak_window = 0.02;         // a q6 peak: the dense part's q6 within this of 0.485 / 0.575...
@@ -51,7 +51,7 @@ struct PhaseThresholds {
 // over [-0.5, 24.5), in every command.
 inline constexpr std::size_t kCountBins = 25;
 
-// The dense part of a frame (physics.md 5), the one definition every command uses.
+// The dense part of a frame (docs/model.md 5), the one definition every command uses.
 inline bool in_dense_part(double phi_loc, double phi_dense = PhaseThresholds{}.phi_dense) {
   return phi_loc >= phi_dense;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Local filling fraction phi_loc(i) = (pi/6) d^3 / V_i from the Voronoi cell
-// V_i of each particle in one snapshot (physics.md section 5): periodic in x
+// V_i of each particle in one snapshot (docs/model.md section 5): periodic in x
 // and y; in z either clipped by the two wall planes or periodic.
 // V_i = {r : |r - r_i| <= |r - r_j| for all j}, the set of points nearer to
 // centre i than to any other (voronoi.cpp: how it is computed exactly).

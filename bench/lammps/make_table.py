@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes the shifted van der Waals force (physics.md 2.2) as a LAMMPS pair_style table.
+"""Writes the shifted van der Waals force (docs/model.md 2.2) as a LAMMPS pair_style table.
 
 The table is spaced in r^2 (keyword RSQ) with exactly the N that in.granvdw
 gives pair_style table: LAMMPS then looks its values up where they were

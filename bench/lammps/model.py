@@ -1,4 +1,4 @@
-"""The granvdw model (physics.md sections 1-3) in the terms a LAMMPS input needs.
+"""The granvdw model (docs/model.md sections 1-3) in the terms a LAMMPS input needs.
 
 Reads the same TOML configuration and `--set section.key=value` overrides as
 granvdw-sim and derives the same quantities as common/src/params.cpp and the

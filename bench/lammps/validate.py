@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks that LAMMPS, set up as in in.granvdw, runs granvdw's model before it is timed.
 
-1. Head-on pair collision, no vdW: restitution (target eps, physics.md 2.1),
+1. Head-on pair collision, no vdW: restitution (target eps, docs/model.md 2.1),
    over impacts at several phases of the time grid.
 2. Normal impact on a resting wall: wall restitution (target eps_w).
 3. The vdW table as LAMMPS evaluates it (pair_write): well depth = integral

@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from plot_series import read  # noqa: E402  (this folder is the script's path)
 
-# The thesis at phi = 0.16 (physics.md, published observations): RCP-G at 0.35-0.40 d,
+# The thesis at phi = 0.16 (docs/model.md, published observations): RCP-G at 0.35-0.40 d,
 # PC-G at 0.50 d (the RCP-G/PC-G boundary near 0.42 d, nearly independent of phi), a
 # homogeneous gas at 0.60 d; below ~0.35 d a cluster. Between 0.50 d and 0.60 d it reports
 # nothing, so that stays blank.

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Reduced-box validation runs (physics.md: peer runs in a 40 d x 10 d box, phi = 0.16).
+# Reduced-box validation runs (docs/model.md: peer runs in a 40 d x 10 d box, phi = 0.16).
 cd "$(dirname "$0")/../.."
 for A in 0.36 0.50 0.60; do
   nice -n 10 build/sim/granvdw-sim data/demo.toml -o out/validation/A$A.h5 --force --quiet --threads 1 \

@@ -143,7 +143,7 @@ TEST(Config, DerivedLimits) {
   EXPECT_EQ(error_of("[gravity]\ng = 9.81\n[drive]\namplitude = 0.8\nfrequency = 200\n"), "");
   EXPECT_TRUE(has(error_of("[vdw]\nmodel = \"original\"\nhamaker = 1e-17\nh0 = 1e-12\n"),
                   "vdw.hamaker: gives a vdW force at contact of 29.1667 N"));
-  EXPECT_EQ(error_of("[vdw]\nmodel = \"original\"\n"), "");  // physics.md 2.2: 0.67 d, allowed
+  EXPECT_EQ(error_of("[vdw]\nmodel = \"original\"\n"), "");  // docs/model.md 2.2: 0.67 d, allowed
   // With init.mode = "file" N is the file's, whatever the filling fraction gives.
   EXPECT_EQ(error_of("[init]\nmode = \"file\"\nfrom = \"x.h5\"\n[box]\nlx = 1e6\nly = 1e6\n"), "");
 }

@@ -1,4 +1,4 @@
-// Restitution measured from simulated collisions (physics.md 2.1, 2.3, 3).
+// Restitution measured from simulated collisions (docs/model.md 2.1, 2.3, 3).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -11,7 +11,7 @@ namespace {
 
 TEST(Vdw, WellDepthAndShiftedConstantMatchPhysicsMd) {
   Config c = test::isolated(0.9, VdwModel::shifted);
-  c.vdw.h0 = 1e-10;  // physics.md 2.2's reference value
+  c.vdw.h0 = 1e-10;  // docs/model.md 2.2's reference value
   const Params p = derive(c);
   EXPECT_NEAR(p.vdw.U0, 4.67e-15, 0.01e-15);
   const Vdw v(p.vdw, p.particles.d);

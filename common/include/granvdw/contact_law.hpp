@@ -1,7 +1,7 @@
 #pragma once
 // The normal contact law of pairs and walls: a linear spring-dashpot
-// (physics.md 2.1, 2.3; thesis eqs. 2.3, 2.5), the share of a step a contact
-// is open (physics.md 3), and the restitution <-> dashpot conversion.
+// (docs/model.md 2.1, 2.3; thesis eqs. 2.3, 2.5), the share of a step a contact
+// is open (docs/model.md 3), and the restitution <-> dashpot conversion.
 //
 // Sign convention. n is the unit vector from particle i towards its partner:
 // n = r_ij / r for a pair (r_ij = r_j - r_i), n = -z for the bottom wall,
@@ -31,7 +31,7 @@
 // J. Schaefer, S. Dippel and D. E. Wolf, J. Phys. I France 6, 5 (1996),
 // doi:10.1051/jp1:1996129 (eps(gamma) and t_c of the linear dashpot);
 // Q. Bai, thesis, Goettingen 2018, eqs. 2.3, 2.5, 2.14-2.17 (with the
-// corrections of physics.md 7).
+// corrections of docs/model.md 7).
 #include <cmath>
 #include <optional>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Quantities derived from a Config, in SI: what the force kernels use and
-// what a physicist checks before trusting a run (physics.md sections 1-2).
+// what a physicist checks before trusting a run (docs/model.md sections 1-2).
 // Each model's part is derived beside its formulas: contact_law.hpp, vdw.hpp.
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Hamaker van der Waals attraction between two equal spheres of diameter d
-// as a function of the surface gap h (physics.md 2.2; thesis eqs. 2.4, 2.18),
+// as a function of the surface gap h (docs/model.md 2.2; thesis eqs. 2.4, 2.18),
 // its potential, and the well depth U0 and shifted-force constant A_s that
 // the configuration's parameters give. Magnitudes: the force pulls the pair
 // together, i.e. it is +|F| along n in the sign convention of
@@ -21,13 +21,13 @@
 //     A_s   = U0 / (c/d - 1/(h_cut + d/c))   so that integral_0^{h_cut} |F_s| dh = U0
 //
 // (= U0 d (c + 4)/c^2 for h_cut = d/4; the thesis's printed (2 + c)/c^2 is a
-// typo, physics.md 7). Particle-wall vdW is neglected, as in the thesis.
+// typo, docs/model.md 7). Particle-wall vdW is neglected, as in the thesis.
 //
 // References: H. C. Hamaker, Physica 4, 1058 (1937),
 // doi:10.1016/S0031-8914(37)80203-7; J. N. Israelachvili, Intermolecular and
 // Surface Forces, 3rd ed. (Academic Press 2011), ch. 11 and 13 (sphere-sphere
 // form F = H R_eff / (6 h^2), R_eff = d/4); Q. Bai, thesis, Goettingen 2018,
-// eqs. 2.4, 2.18, 3.5 (h0 and the corrections of physics.md 2.2 and 7).
+// eqs. 2.4, 2.18, 3.5 (h0 and the corrections of docs/model.md 2.2 and 7).
 #include <limits>
 #include <optional>
 

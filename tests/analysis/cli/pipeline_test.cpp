@@ -20,7 +20,7 @@ bool in_bulk(const Frame& f, std::size_t i) {
   return f.z[i] > *lo + kD && f.z[i] < *hi - kD;
 }
 
-// Thesis table 2.2 / physics.md section 5; phi_loc = pi / (3 sqrt 2).
+// Thesis table 2.2 / docs/model.md section 5; phi_loc = pi / (3 sqrt 2).
 TEST(FrameAnalysis, FccBulkHasTheReferenceValues) {
   const Frame f = lattice::fcc({4, 4, 4}, kD);
   FrameAnalysis a;

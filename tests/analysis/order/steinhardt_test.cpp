@@ -76,8 +76,8 @@ double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
 }
 
 // ---------------------------------------------------------------------------
-// Perfect lattices: bulk values against thesis table 2.2 (physics.md) and,
-// where physics.md gives none, Steinhardt, Nelson & Ronchetti, PRB 28, 784
+// Perfect lattices: bulk values against thesis table 2.2 (docs/model.md) and,
+// where docs/model.md gives none, Steinhardt, Nelson & Ronchetti, PRB 28, 784
 // (1983), table I.
 
 struct Expected {
