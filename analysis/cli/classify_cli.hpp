@@ -23,8 +23,9 @@ struct ClassifyCli {
   std::string thresholds_file;
   std::vector<std::string> thresholds;  // name=value
   std::int64_t from_step = -1;
-  std::string from, until;    // steps, or seconds with an "s"
-  std::int64_t spacing = -1;  // steps; -1: from spacing_time
+  std::string from, until;                // steps, or seconds with an "s"
+  std::string walls, length_unit, group;  // as for the other commands (options.hpp)
+  std::int64_t spacing = -1;              // steps; -1: from spacing_time
   int threads = 0;
 };
 
@@ -54,6 +55,11 @@ inline void add_classify_options(CLI::App& cmd, ClassifyCli& o) {
       ->allow_extra_args(false);
   cmd.add_option("--diameter", o.diameter,
                  "particle diameter when the file stores none, in metres or with a unit (70e-6, 70um)");
+  cmd.add_option("--walls", o.walls,
+                 "ZLO,ZHI: the wall planes in the file's length unit, instead of the box bounds in z (a LAMMPS "
+                 "dump whose box covers the walls' stroke)");
+  cmd.add_option("--length-unit", o.length_unit, "length unit of a LAMMPS dump (m, um, si, lj, ...)");
+  cmd.add_option("--group", o.group, "H5MD particles group (default: the file's only one)");
   cmd.add_option("--rc", o.options.analysis.rc, "neighbour cut-off r_c in units of the diameter")
       ->capture_default_str()
       ->check(usage::positive());
@@ -113,6 +119,9 @@ inline ClassifyOptions resolve(const ClassifyCli& o) {
   }
   if (o.spacing >= 0) r.spacing = o.spacing;
   if (!o.diameter.empty()) r.diameter = parse_length(o.diameter, "--diameter");
+  r.input.group = o.group;
+  if (!o.length_unit.empty()) r.input.length_unit = o.length_unit;
+  if (!o.walls.empty()) r.input.walls = parse_walls(o.walls, "--walls");
   if (o.threads > 0) omp_set_num_threads(o.threads);
   return r;
 }

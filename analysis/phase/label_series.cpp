@@ -20,7 +20,7 @@ void LabelSeries::compute(const std::string& path) {
   windows_.clear();
   double t_first = 0, t_last = 0;
   {
-    ReaderOptions how;
+    ReaderOptions how = options_.input;
     how.diameter = options_.diameter;
     const auto reader = open_trajectory(path, how);
     if (reader->n_frames() == 0) fail(path, "holds no complete frame");

@@ -106,7 +106,7 @@ void RunClassifier::compute(const std::string& path) {
   warnings_.clear();
   frame_steps_.clear();
   parameters_ = {};
-  ReaderOptions how;
+  ReaderOptions how = options_.input;
   how.diameter = options_.diameter;  // the length unit of a file in reduced units
   const auto opened = open_trajectory(path, how);
   const TrajectoryReader& reader = *opened;

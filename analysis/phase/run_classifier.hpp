@@ -62,6 +62,7 @@ struct ClassifyOptions {
   std::optional<std::int64_t> until_step;  // pool no frame after this step...
   std::optional<double> until_time;        // ...or after this time (s)
   std::optional<double> diameter;          // for files that do not store it (m)
+  ReaderOptions input;                     // group, length unit, walls (the diameter: the one above)
   PhaseThresholds thresholds;
   AnalysisSettings analysis;
 };

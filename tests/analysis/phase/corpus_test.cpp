@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -30,12 +31,13 @@ namespace {
 const std::string kDir = std::string(GRANVDW_SOURCE_DIR) + "/tests/analysis/phase/corpus/";
 
 struct Case {
-  std::string file, label, why;
+  std::string file, label, options, why;
   std::vector<Frame> frames;
   std::vector<FrameAnalysis> analyses;
 };
 
-// corpus.csv: file,label,why (why is the rest of the line).
+// corpus.csv: file,label,options,why (why is the rest of the line; options
+// "walls=ZLO:ZHI" for a LAMMPS dump, whose box is taller than the wall gap).
 std::vector<Case> read_corpus() {
   std::ifstream in(kDir + "corpus.csv");
   std::vector<Case> cases;
@@ -43,8 +45,9 @@ std::vector<Case> read_corpus() {
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    const auto a = line.find(','), b = line.find(',', a + 1);
-    cases.push_back({line.substr(0, a), line.substr(a + 1, b - a - 1), line.substr(b + 1), {}, {}});
+    const auto a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    cases.push_back(
+        {line.substr(0, a), line.substr(a + 1, b - a - 1), line.substr(b + 1, c - b - 1), line.substr(c + 1), {}, {}});
   }
   return cases;
 }
@@ -53,6 +56,11 @@ std::vector<Case> read_corpus() {
 void load(Case& c) {
   ReaderOptions how;
   how.diameter = 70e-6;  // every corpus file stores it; this is only the fallback
+  if (c.options.rfind("walls=", 0) == 0) {
+    const auto colon = c.options.find(':');
+    how.walls =
+        std::array<double, 2>{std::stod(c.options.substr(6, colon - 6)), std::stod(c.options.substr(colon + 1))};
+  }
   const auto reader = open_trajectory(kDir + c.file, how);
   const double d = reader->diameter().value_or(70e-6);
   for (std::size_t i = 0; i < reader->n_frames(); ++i) {
