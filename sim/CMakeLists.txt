@@ -1,6 +1,7 @@
 add_library(granvdw_sim STATIC
   cell_order.cpp
   checkpoint.cpp
+  cost.cpp
   chunks.cpp
   forces.cpp
   guard.cpp

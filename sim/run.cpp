@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "checkpoint.hpp"
+#include "cost.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/h5md_writer.hpp"
 #include "granvdw/log.hpp"
@@ -354,8 +355,10 @@ int run(const RunOptions& opt) {
   const Params p = derive(st.cfg);
   const std::string config_toml = to_toml(st.cfg);
   log::info(std::string("granvdw-sim ") + kVersion + "  config " + opt.config_path + "  ->  " + opt.output);
-  log::info(describe(p) + "  threads             = " + std::to_string(omp_get_max_threads()) +
-            "\n  initial state       = " + st.origin);
+  const int threads = omp_get_max_threads();
+  log::info(describe(p) + "  threads             = " + std::to_string(threads) +
+            "\n  initial state       = " + st.origin + "\n" +
+            describe(run_cost(st.cfg, p.system.n, st.ckpt ? st.ckpt->state.step : 0, threads), threads));
   if (opt.dry_run) return 0;
 
   Simulation sim(st.cfg, std::move(st.initial));

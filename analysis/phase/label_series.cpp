@@ -27,15 +27,17 @@ void LabelSeries::compute(const std::string& path) {
     t_first = reader->time(0);
     t_last = reader->time(reader->n_frames() - 1);
   }
-  // Windows end on the last frame, so the newest state is always a full window.
-  const auto count = static_cast<std::size_t>(std::floor((t_last - t_first) / window_ + 1e-9)) + 1;
+  // Windows (t0, t1] end on the last frame, so the newest state is always a
+  // full window; the first one, [t_first, t1], may be shorter. A small
+  // tolerance: frame times are sums of steps of dt.
+  const double tol = 1e-9 * window_;
+  const auto count = static_cast<std::size_t>(std::max(1.0, std::ceil((t_last - t_first) / window_ - 1e-9)));
   if (count > 100000) fail("--series", "the window is too short for this run: more than 1e5 windows");
   for (std::size_t k = count; k-- > 0;) {
     const double t1 = t_last - static_cast<double>(k) * window_, t0 = std::max(t1 - window_, t_first);
     ClassifyOptions o = options_;
-    // A small tolerance: frame times are sums of steps of dt.
-    o.from_time = t0 + 1e-9 * window_;
-    o.until_time = t1 + 1e-9 * window_;
+    o.from_time = k + 1 == count ? t0 - tol : t0 + tol;
+    o.until_time = t1 + tol;
     RunClassifier run(o);
     try {
       run.compute(path);

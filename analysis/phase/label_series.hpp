@@ -1,6 +1,7 @@
 #pragma once
 // A run's phase label over time: the run cut into windows of `window`
-// seconds (the frames' own clock), each classified on its own, from the
+// seconds (the frames' own clock) that end on its last frame, each
+// classified on its own, from the
 // frames it holds (RunClassifier with --from/--until set to the window, no
 // steady-state cut). It answers "RCP-G at 40 s, PC-G at 120 s" from one
 // trajectory, and shows when a label settles (thesis fig. 5.1 follows the

@@ -91,7 +91,7 @@ class Plots(unittest.TestCase):
             self.assertTrue(1 <= top < 1000, (ax.get_ylabel(), top))
 
     def test_snapshot_greys_out_particles_with_few_neighbours(self):
-        fig = figure_of("plot_snapshot", [self.csv, "--run", self.traj])
+        fig = figure_of("plot_snapshot", [self.csv, "--run", self.traj, "--slice", "0", "--color", "q6"])
         disks = fig.axes[0].collections[0]
         colours = disks.get_facecolors()
         data = np.genfromtxt(self.csv, delimiter=",", names=True)
@@ -101,6 +101,34 @@ class Plots(unittest.TestCase):
         grey = matplotlib.colors.to_rgba("lightgrey")
         np.testing.assert_allclose(colours[few], np.tile(grey, (few.sum(), 1)))
         self.assertFalse(np.any(np.all(np.isclose(colours[~few], grey), axis=1)))
+
+    def test_snapshot_slice_walls_and_time(self):
+        import h5py
+        fig = figure_of("plot_snapshot", [self.csv, "--run", self.traj, "--slice", "2"])
+        ax = fig.axes[0]
+        data = np.genfromtxt(self.csv, delimiter=",", names=True)
+        middle = 0.5 * (data["y"].min() + data["y"].max())
+        inside = np.abs(data["y"] - middle) <= 1.0 * 70e-6
+        self.assertEqual(len(ax.collections[0].get_offsets()), inside.sum())
+        self.assertLess(inside.sum(), len(data))
+        with h5py.File(self.traj, "r") as f:
+            zlo, zhi = f["observables/wall_position/value"][-1]
+            t = f["particles/all/position/time"][-1]
+        walls = sorted(line.get_ydata()[0] for line in ax.get_lines())
+        np.testing.assert_allclose(walls, [zlo / 70e-6, zhi / 70e-6], rtol=1e-9)
+        self.assertIn("t = %.3g s" % t, ax.get_title())
+        self.assertIn("phi", fig.axes[1].get_ylabel())
+
+    def test_run_distribution_and_profile(self):
+        fig = figure_of("plot_run", [self.obs])
+        left, right = fig.axes[:2]
+        self.assertEqual(left.get_yscale(), "log")
+        self.assertEqual({t.get_text().strip() for t in left.texts}, {"RCP 0.64", "crystal 0.74"})
+        self.assertEqual(right.get_xlabel(), "x / d")
+        import h5py
+        with h5py.File(self.obs, "r") as f:
+            phi = f["profiles/x/filling_fraction"][()]
+        np.testing.assert_allclose(right.get_lines()[0].get_ydata(), phi)
 
     def test_gr_marks_the_plateau_of_the_z_profile(self):
         fig = figure_of("plot_gr", [self.obs])

@@ -221,8 +221,15 @@ class SimulatedRun(TempDirTest):
             rows = [dict(zip(header, line.strip().split(","))) for line in f]
         self.assertEqual(header[:8], ["t_start_s", "t_end_s", "first_step", "last_step", "frames", "label",
                                       "margin", "nearest"])
-        self.assertEqual(len(rows), 3)  # windows end on the last frame: 2 whole ones and the start
+        self.assertEqual(len(rows), 2)  # windows of half the run, ending on its last frame
         self.assertAlmostEqual(float(rows[-1]["t_end_s"]), times[-1], delta=1e-9)
+        self.assertAlmostEqual(float(rows[0]["t_start_s"]), times[0], delta=1e-9)
+        # Every frame in one window: the first frame opens the first, the last closes the last.
+        with h5py.File(self.trajectory, "r") as f:
+            steps = [int(s) for s in f["particles/all/position/step"][()]]
+        self.assertEqual(int(rows[0]["first_step"]), steps[0])
+        self.assertEqual(int(rows[-1]["last_step"]), steps[-1])
+        self.assertEqual(sum(int(r["frames"]) for r in rows), len(steps))
         for r in rows:
             j = json.loads(analyze(["classify", self.trajectory, "--json", "--spacing", "0",
                                     "--from", r["first_step"], "--until", r["last_step"]]).stdout)
