@@ -6,6 +6,7 @@ granvdw_test(init_test SOURCES init_test.cpp LIBS granvdw_sim)
 granvdw_test(chunks_test SOURCES chunks_test.cpp LIBS granvdw_sim)
 granvdw_test(cell_order_test SOURCES cell_order_test.cpp LIBS granvdw_sim)
 granvdw_test(guard_test SOURCES guard_test.cpp LIBS granvdw_sim)
+granvdw_test(cost_test SOURCES cost_test.cpp LIBS granvdw_sim)
 granvdw_test(dense_test SOURCES dense_test.cpp LIBS granvdw_sim)
 
 # The force kernels against the all-pairs reference: once as shipped (the
