@@ -81,6 +81,11 @@ std::optional<double> Histogram::highest_peak(double lo, double hi) const {
   for (std::size_t b = b0 + 1; b <= b1; ++b)
     if (c[b] > c[m]) m = b;
   if (c[m] == 0) return std::nullopt;
+  // A maximum on the sub-range's edge that the distribution outside it
+  // exceeds is the flank of a peak elsewhere (a gas's tail at phi_loc 0.3),
+  // not a peak of the sub-range.
+  if ((m == b0 && b0 > 0 && c[b0 - 1] >= c[m]) || (m == b1 && b1 + 1 < nbins() && c[b1 + 1] >= c[m]))
+    return std::nullopt;
 
   const double centre = lo_ + (static_cast<double>(m) + 0.5) * width_;
   if (m == 0 || m + 1 == nbins() || c[m - 1] > c[m] || c[m + 1] > c[m]) return centre;

@@ -52,7 +52,9 @@ class Histogram {
   // [lo, hi] -- phi_pmax is highest_peak(0.3, 1) -- refined by the vertex of
   // the parabola through that bin and its two neighbours, provided it is a
   // local maximum with a neighbour on each side (the vertex then stays within
-  // the bin). Ties go to the lowest bin. Empty when those bins hold no counts.
+  // the bin). Ties go to the lowest bin. Empty when those bins hold no counts,
+  // or when the highest sits on an edge of [lo, hi] that the bin beyond it
+  // outdoes (the tail of a peak outside: a pure gas has no dense mode).
   std::optional<double> highest_peak(double lo, double hi) const;
 
  private:

@@ -87,14 +87,21 @@ TEST_F(TwoModes, HighestPeakOfAnEmptySubRangeIsEmpty) {
   EXPECT_FALSE(h.highest_peak(2.0, 3.0).has_value());
 }
 
-TEST(Histogram, HighestPeakAtTheEdgeOfTheSubRangeIsNotRefinedOutOfIt) {
-  // Counts rise towards the sub-range's lower edge: its first bin is the highest
-  // but no local maximum, so the peak stays at that bin's centre.
+TEST(Histogram, TheTailOfAPeakOutsideTheSubRangeIsNoPeak) {
+  // Counts fall from 0 on, as a pure gas's phi_loc does: the sub-range's
+  // first bin is its highest only because the peak lies below it. No dense
+  // mode (the phi_pmax of 0.305 a gas once reported).
   Histogram h(0.0, 1.0, 10);
   for (int b = 0; b < 10; ++b)
     for (int k = 0; k < 10 - b; ++k) h.add(0.1 * b + 0.05);
   h.end_frame();
-  EXPECT_DOUBLE_EQ(*h.highest_peak(0.3, 1.0), 0.35);
+  EXPECT_FALSE(h.highest_peak(0.3, 1.0).has_value());
+  // A maximum on the edge that stands above the bin beyond it is a peak,
+  // refined by the parabola through 1, 3, 2 counts: 0.35 + 0.1 / 6.
+  Histogram g(0.0, 1.0, 10);
+  for (double v : {0.25, 0.35, 0.35, 0.35, 0.45, 0.45}) g.add(v);
+  g.end_frame();
+  EXPECT_NEAR(*g.highest_peak(0.3, 1.0), 0.35 + 0.1 / 6, 1e-12);
 }
 
 }  // namespace
