@@ -7,6 +7,7 @@ add_library(granvdw_common
   src/lammps_dump_reader.cpp
   src/log.cpp
   src/neighbor_list.cpp
+  src/output_file.cpp
   src/params.cpp
   src/status_line.cpp
   src/trajectory_reader.cpp

@@ -12,8 +12,8 @@
 #include "commands.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
+#include "granvdw/output_file.hpp"
 #include "io/json_writer.hpp"
-#include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/label_series.hpp"
 #include "phase/phase_table.hpp"
@@ -305,7 +305,7 @@ namespace {
 
 void emit(const std::string& text, const std::string& path) {
   if (path.empty()) {
-    std::fputs(text.c_str(), stdout);
+    io::write_stdout(text);
     return;
   }
   io::TextWriter out(path, ',');

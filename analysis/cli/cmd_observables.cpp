@@ -6,7 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "io/output_file.hpp"
+#include "granvdw/output_file.hpp"
 #include "observables_output.hpp"
 #include "options.hpp"
 #include "trajectory_input.hpp"
@@ -32,7 +32,7 @@ void run_observables(const ObservablesOptions& o) {
   });
   write_observables_hdf5(o.output, input, *obs);
   if (!o.csv_dir.empty()) write_observables_csv(o.csv_dir, *obs);
-  if (o.json) std::fputs(observables_json(input, *obs).c_str(), stdout);
+  if (o.json) io::write_stdout(observables_json(input, *obs));
 }
 
 }  // namespace

@@ -11,8 +11,8 @@
 #include "commands.hpp"
 #include "granvdw/config.hpp"
 #include "granvdw/error.hpp"
+#include "granvdw/output_file.hpp"
 #include "granvdw/params.hpp"
-#include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/energy_scale.hpp"
 
@@ -76,12 +76,12 @@ void run_predict(const PredictCommand& o) {
 
 void add_predict_command(CLI::App& app) {
   auto o = std::make_shared<PredictCommand>();
-  CLI::App* cmd = app.add_subcommand(
-      "predict", "energy-scale map ln(T_g/U_vdw) over (A/d, phi) for a configuration (thesis fig. 3.5): where "
-                 "cohesion competes with the drive");
+  CLI::App* cmd =
+      app.add_subcommand("predict",
+                         "energy-scale map ln(T_g/U_vdw) over (A/d, phi) for a configuration (thesis fig. 3.5): where "
+                         "cohesion competes with the drive");
   cmd->add_option("config", o->config, "TOML configuration (as for granvdw-sim)")->required();
-  cmd->add_option("--set", o->overrides, "override a key: section.key=value (repeatable)")
-      ->allow_extra_args(false);
+  cmd->add_option("--set", o->overrides, "override a key: section.key=value (repeatable)")->allow_extra_args(false);
   cmd->add_option("-o,--output", o->output, "CSV of A_d, phi, T_g, U_vdw, ln_ratio")->required();
   cmd->add_option("--amplitudes", o->amplitudes, "A/d grid, LO:HI:N")->capture_default_str();
   cmd->add_option("--fillings", o->fillings, "phi grid, LO:HI:N")->capture_default_str();

@@ -14,8 +14,8 @@
 #include "commands.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
+#include "granvdw/output_file.hpp"
 #include "io/number_format.hpp"
-#include "io/output_file.hpp"
 #include "io/text_writer.hpp"
 #include "phase/boundary_fit.hpp"
 #include "phase/phase_table.hpp"
@@ -105,7 +105,7 @@ void run_table(const TableCommand& o) {
   table.write_csv(o.output);
   const std::string appendix = o.boundary.empty() ? std::string() : fit_boundaries(table, o.boundary);
   table.write_markdown(md, appendix);
-  if (!appendix.empty()) std::fputs(appendix.c_str(), stdout);
+  if (!appendix.empty()) io::write_stdout(appendix);
   log::info("table: " + std::to_string(table.size()) + " runs to " + o.output + " and " + md);
 }
 
@@ -114,8 +114,9 @@ void run_table(const TableCommand& o) {
 void add_table_command(CLI::App& app) {
   auto o = std::make_shared<TableCommand>();
   CLI::App* cmd = app.add_subcommand(
-      "table", "phase-diagram table of many runs: one row each with A/d, phi, eps, hamaker, g, seed, protocol, label, "
-               "margin and evidence (CSV and Markdown); metastable points marked");
+      "table",
+      "phase-diagram table of many runs: one row each with A/d, phi, eps, hamaker, g, seed, protocol, label, "
+      "margin and evidence (CSV and Markdown); metastable points marked");
   cmd->add_option("inputs", o->inputs,
                   "H5MD runs (classified here) and/or tables written by table or classify --csv (merged)")
       ->required();

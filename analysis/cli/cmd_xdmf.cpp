@@ -40,9 +40,9 @@ xdmf::Series selected(xdmf::Series all, const std::vector<std::size_t>& frames) 
 void write_particles(const XdmfOptions& o, const std::string& xdmf_path) {
   const TrajectoryInput input(o.input);
   const auto fields = particle_fields().subspan(3);
-  const std::string ref =
-      std::filesystem::absolute(o.particles).lexically_relative(std::filesystem::absolute(xdmf_path).parent_path())
-          .generic_string();
+  const std::string ref = std::filesystem::absolute(o.particles)
+                              .lexically_relative(std::filesystem::absolute(xdmf_path).parent_path())
+                              .generic_string();
   // SI unless the trajectory's lengths have no unit (reduced units stay so).
   const bool si = !input.reader().reduced_units();
   const std::string metre = si ? "m" : "1", metre_per_second = si ? "m s-1" : "1";
@@ -121,8 +121,9 @@ void run_xdmf(XdmfOptions o) {
   }
   const std::string out = o.output.empty() ? xdmf::path_beside(o.input.path) : o.output;
   if (detect_format(o.input.path) != TrajectoryFormat::h5md)
-    fail(o.input.path, "is not HDF5: the XDMF of a trajectory points into its HDF5 datasets. With --particles FILE "
-                       "the positions and per-particle values go to FILE, which the XDMF then describes");
+    fail(o.input.path,
+         "is not HDF5: the XDMF of a trajectory points into its HDF5 datasets. With --particles FILE "
+         "the positions and per-particle values go to FILE, which the XDMF then describes");
   const ReaderOptions how = reader_options(o.input);
   const H5mdReader reader(o.input.path, how.group, how.diameter, how.walls);
   std::vector<std::size_t> frames;
@@ -150,8 +151,8 @@ void add_xdmf_command(CLI::App& app) {
                   "also analyse the selected frames and write their per-particle values (coordination, q6, "
                   "xi, cluster, phi_loc, ...) to this HDF5 file; the XDMF then describes it");
   cmd->add_flag("--xdmf2", o->xdmf2,
-                 "XDMF 2 hyperslabs for ParaView's \"XDMF Reader\" and VisIt (default XDMF 3, for ParaView's "
-                 "Xdmf3 readers, which pvpython's OpenDataFile picks)");
+                "XDMF 2 hyperslabs for ParaView's \"XDMF Reader\" and VisIt (default XDMF 3, for ParaView's "
+                "Xdmf3 readers, which pvpython's OpenDataFile picks)");
   cmd->callback([o] { run_xdmf(*o); });
 }
 

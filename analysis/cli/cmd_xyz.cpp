@@ -64,8 +64,8 @@ void run_xyz(const XyzOptions& o) {
 void add_xyz_command(CLI::App& app) {
   auto o = std::make_shared<XyzOptions>();
   CLI::App* cmd = add_trajectory_command(
-      app, "xyz", "the selected frames with their per-particle values as extended XYZ (for OVITO)", o->input,
-      o->output, "extended XYZ file to write");
+      app, "xyz", "the selected frames with their per-particle values as extended XYZ (for OVITO)", o->input, o->output,
+      "extended XYZ file to write");
   cmd->callback([o] { run_xyz(*o); });
 }
 

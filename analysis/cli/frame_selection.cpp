@@ -41,8 +41,8 @@ std::vector<std::size_t> select_frames(std::string_view spec, std::size_t n_fram
     if (!index) fail(where, "empty frame selection");
     const std::int64_t i = *index < 0 ? *index + n : *index;
     if (i < 0 || i >= n)
-      fail(where, "frame " + std::to_string(*index) + " does not exist (the file has " +
-                      std::to_string(n_frames) + " complete frames)");
+      fail(where, "frame " + std::to_string(*index) + " does not exist (the file has " + std::to_string(n_frames) +
+                      " complete frames)");
     return {static_cast<std::size_t>(i)};
   }
 
@@ -52,8 +52,7 @@ std::vector<std::size_t> select_frames(std::string_view spec, std::size_t n_fram
     fail(where, "a slice has at most three parts, start:stop:step");
   const auto start = parse_bound(spec.substr(0, colon), where);
   const auto stop = parse_bound(rest.substr(0, colon2), where);
-  const auto step_given =
-      colon2 == std::string_view::npos ? std::nullopt : parse_bound(rest.substr(colon2 + 1), where);
+  const auto step_given = colon2 == std::string_view::npos ? std::nullopt : parse_bound(rest.substr(colon2 + 1), where);
   const std::int64_t step = step_given.value_or(1);
   if (step == 0) fail(where, "the slice step must not be zero");
 
@@ -69,10 +68,8 @@ std::vector<std::size_t> select_frames(std::string_view spec, std::size_t n_fram
   const std::int64_t last = resolve(stop, step > 0 ? n : -1);
 
   std::vector<std::size_t> frames;
-  for (std::int64_t i = first; step > 0 ? i < last : i > last; i += step)
-    frames.push_back(static_cast<std::size_t>(i));
-  if (frames.empty())
-    fail(where, "selects no frames (the file has " + std::to_string(n_frames) + " complete frames)");
+  for (std::int64_t i = first; step > 0 ? i < last : i > last; i += step) frames.push_back(static_cast<std::size_t>(i));
+  if (frames.empty()) fail(where, "selects no frames (the file has " + std::to_string(n_frames) + " complete frames)");
   return frames;
 }
 

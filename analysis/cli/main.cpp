@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "granvdw/error.hpp"
+#include "granvdw/output_file.hpp"
 #include "granvdw/usage.hpp"
 #include "granvdw/version.hpp"
 
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   granvdw::add_predict_command(app);
   try {
     app.parse(argc, argv);
+    granvdw::io::check_stdout();
   } catch (const CLI::ParseError& e) {
     return granvdw::usage::exit_for(app, e, "granvdw-analyze");
   } catch (const std::exception& e) {

@@ -39,9 +39,7 @@ std::vector<double> edges(const Histogram& h) {
 
 std::vector<std::int64_t> as_int64(const std::vector<std::uint64_t>& v) { return {v.begin(), v.end()}; }
 
-double nan_if_empty(const std::optional<double>& v) {
-  return v.value_or(std::numeric_limits<double>::quiet_NaN());
-}
+double nan_if_empty(const std::optional<double>& v) { return v.value_or(std::numeric_limits<double>::quiet_NaN()); }
 
 io::Table profile_table(const DensityProfile& p) {
   io::Table t;
@@ -67,8 +65,7 @@ io::Table rdf_table(const RadialDistribution& rdf) {
   io::Table t;
   t.add("r", "m", "bin centre").values = rdf.r();
   t.add("g", "1", kRdfDescription).values = rdf.g();
-  auto& pairs =
-      t.add("pairs", "1", "pairs in the bin over all frames (sigma_g = g / sqrt(pairs))", true).values;
+  auto& pairs = t.add("pairs", "1", "pairs in the bin over all frames (sigma_g = g / sqrt(pairs))", true).values;
   pairs.assign(rdf.pair_counts().begin(), rdf.pair_counts().end());
   return t;
 }
@@ -82,8 +79,7 @@ io::Table distribution_table(const Distribution& d) {
   t.add("center", d.unit, "bin centre").values = h.centers();
   auto& c = t.add("count", "1", "values in the bin over all frames", true).values;
   c.assign(h.counts().bins.begin(), h.counts().bins.end());
-  t.add("density", "1", "probability density over all frames (integrates to 1 over the range)").values =
-      h.density();
+  t.add("density", "1", "probability density over all frames (integrates to 1 over the range)").values = h.density();
   return t;
 }
 
@@ -98,8 +94,7 @@ void write_profile(io::ResultsFile& out, const std::string& group, const Density
 
 }  // namespace
 
-void write_observables_hdf5(const std::string& path, const TrajectoryInput& input,
-                            const TrajectoryObservables& obs) {
+void write_observables_hdf5(const std::string& path, const TrajectoryInput& input, const TrajectoryObservables& obs) {
   io::ResultsFile out(path);
   // Lengths without a unit in the trajectory are not metres: no SI labels then.
   if (input.reader().reduced_units()) out.use_reduced_units();
@@ -129,10 +124,8 @@ void write_observables_hdf5(const std::string& path, const TrajectoryInput& inpu
     }
     out.write(g + "/counts", std::span<const std::int64_t>(counts), "1", "counts per frame and bin",
               {d.frames.size(), h.nbins()});
-    out.write(g + "/underflow", std::span<const std::int64_t>(under), "1",
-              "values below the range, per frame");
-    out.write(g + "/overflow", std::span<const std::int64_t>(over), "1",
-              "values at or above the range, per frame");
+    out.write(g + "/underflow", std::span<const std::int64_t>(under), "1", "values below the range, per frame");
+    out.write(g + "/overflow", std::span<const std::int64_t>(over), "1", "values at or above the range, per frame");
     out.write(g + "/total", std::span<const std::int64_t>(as_int64(h.counts().bins)), "1",
               "counts per bin over all frames");
     out.write(g + "/density", std::span<const double>(h.density()), "1",
@@ -164,8 +157,7 @@ void write_observables_hdf5(const std::string& path, const TrajectoryInput& inpu
     const std::string g = std::string("thermo/") + name;
     out.write(g + "/step", std::span<const std::int64_t>(st), "1", "simulation step");
     out.write(g + "/time", std::span<const double>(t), "s", "time");
-    out.write(g + "/value", std::span<const double>(v), "J",
-              std::string(name) + " from the input's /observables");
+    out.write(g + "/value", std::span<const double>(v), "J", std::string(name) + " from the input's /observables");
   }
   out.close();
 }
@@ -174,9 +166,7 @@ void write_observables_csv(const std::string& directory, const TrajectoryObserva
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) fail(directory, "cannot create directory: " + ec.message());
-  const auto file = [&](const std::string& name) {
-    return (std::filesystem::path(directory) / name).string();
-  };
+  const auto file = [&](const std::string& name) { return (std::filesystem::path(directory) / name).string(); };
 
   io::write_csv(file("frames.csv"), {&obs.axes(), &obs.series()});
   for (const Distribution& d : obs.distributions()) {

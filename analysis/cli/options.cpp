@@ -10,10 +10,10 @@
 namespace granvdw {
 
 void add_input_options(CLI::App& command, InputOptions& o) {
-  command.add_option("input", o.path, "trajectory: H5MD (ours or any H5MD 1.1 file) or a LAMMPS text dump (plain or gzip)")
-      ->required();
   command
-      .add_option("--frames", o.frames, "frames to analyse: a Python index or slice (5, -1, -20:, 0:100:10)")
+      .add_option("input", o.path, "trajectory: H5MD (ours or any H5MD 1.1 file) or a LAMMPS text dump (plain or gzip)")
+      ->required();
+  command.add_option("--frames", o.frames, "frames to analyse: a Python index or slice (5, -1, -20:, 0:100:10)")
       ->capture_default_str();
   command.add_option("--diameter", o.diameter,
                      "particle diameter when the file has no /parameters, in metres or with a unit "
@@ -45,8 +45,7 @@ void add_input_options(CLI::App& command, InputOptions& o) {
   command.add_option("--xi-min", o.settings.xi_min, "solid-like when xi >= XI_MIN")
       ->capture_default_str()
       ->check(usage::non_negative());
-  command.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")
-      ->check(usage::thread_count());
+  command.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(usage::thread_count());
   command.add_flag("-q,--quiet", o.quiet, "no progress line and no closing report (warnings stay)");
 }
 

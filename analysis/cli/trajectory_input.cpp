@@ -9,7 +9,7 @@
 #include "frame_selection.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
-#include "io/output_file.hpp"
+#include "granvdw/output_file.hpp"
 #include "progress.hpp"
 
 namespace granvdw {
@@ -26,8 +26,9 @@ double settle_diameter(const TrajectoryReader& reader, const std::string& option
   if (reader.reduced_units()) return parse_length(option, "--diameter");  // lengths are in diameters
   if (option.empty()) {
     if (!from_file)
-      fail(reader.path(), "no particle diameter in the file (H5MD: /parameters/particles diameter; LAMMPS dump: "
-                          "a radius or diameter column): give it with --diameter");
+      fail(reader.path(),
+           "no particle diameter in the file (H5MD: /parameters/particles diameter; LAMMPS dump: "
+           "a radius or diameter column): give it with --diameter");
     return *from_file;
   }
   const double d = parse_length(option, "--diameter");
@@ -73,17 +74,15 @@ void TrajectoryInput::analyse(const Visitor& visit) const {
       analysis.compute(frame);
       visit(index, frame, analysis);
     } catch (const Error& e) {
-      fail(path() + ": frame " + std::to_string(index) + " (step " + std::to_string(frame.step) + ")",
-           e.what());
+      fail(path() + ": frame " + std::to_string(index) + " (step " + std::to_string(frame.step) + ")", e.what());
     }
     progress.update(k + 1);
   }
   progress.finish();
   const double t = progress.elapsed();
   char line[160];
-  std::snprintf(line, sizeof line, "analysed %zu frame(s) of %zu particles in %.2f s (%.2f frames/s)",
-                frames_.size(), reader_->n_particles(), t,
-                t > 0 ? static_cast<double>(frames_.size()) / t : 0.0);
+  std::snprintf(line, sizeof line, "analysed %zu frame(s) of %zu particles in %.2f s (%.2f frames/s)", frames_.size(),
+                reader_->n_particles(), t, t > 0 ? static_cast<double>(frames_.size()) / t : 0.0);
   log::info(line);
 }
 

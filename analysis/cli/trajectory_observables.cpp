@@ -19,8 +19,8 @@ constexpr double kDense = PhaseThresholds{}.phi_dense;
 
 double clipped_rdf_max(const ObservableSettings& s, const Frame& f) {
   // RadialDistribution needs r_max <= (zhi - zlo) - d and r_max < lx / 2, ly / 2.
-  const double r = std::min(
-      {s.rdf_max * f.diameter, f.box.lz() - f.diameter, 0.5 * std::min(f.box.lx, f.box.ly) * (1 - 1e-9)});
+  const double r =
+      std::min({s.rdf_max * f.diameter, f.box.lz() - f.diameter, 0.5 * std::min(f.box.lx, f.box.ly) * (1 - 1e-9)});
   if (!(r > 0)) fail("g(r)", "the box is too small for any g(r) range");
   return r;
 }
@@ -69,19 +69,30 @@ TrajectoryObservables::TrajectoryObservables(const ObservableSettings& s, const 
   series_.add("x_mode1", "1", "first Fourier mode |c_1| / c_0 of this frame's x profile");
   series_.add("x_dominant_mode", "1", "k >= 1 of the strongest Fourier mode of this frame's x profile", true);
   series_.add("x_dominant_amplitude", "1", "|c_k| / c_0 of that mode");
-  series_.add("voronoi_residual", "1",
-              "sum of the Voronoi volumes / (lx ly (zhi - zlo)) - 1 (round-off only)");
+  series_.add("voronoi_residual", "1", "sum of the Voronoi volumes / (lx ly (zhi - zlo)) - 1 (round-off only)");
   series_.add("voronoi_margin", "m", "ghost margin the Voronoi tessellation needed");
 
   using A = const FrameAnalysis&;
   const Histogram unit_range(0, 1, s.bins), integers(-0.5, kCountBins - 0.5, kCountBins);
   distributions_ = {
-      {"phi_loc", "1", "local filling fraction (pi/6) d^3 / V_voronoi", unit_range, {},
+      {"phi_loc",
+       "1",
+       "local filling fraction (pi/6) d^3 / V_voronoi",
+       unit_range,
+       {},
        [](A a) { return a.voronoi().phi_loc(); }},
       {"q6", "1", "Steinhardt q_6", unit_range, {}, [](A a) { return to_doubles(a.order().ql(6)); }},
-      {"Z", "1", "coordination number (one bin per integer)", integers, {},
+      {"Z",
+       "1",
+       "coordination number (one bin per integer)",
+       integers,
+       {},
        [](A a) { return to_doubles(a.coordination()); }},
-      {"xi", "1", "connection number (one bin per integer)", integers, {},
+      {"xi",
+       "1",
+       "connection number (one bin per integer)",
+       integers,
+       {},
        [](A a) { return to_doubles(a.connection().xi()); }},
   };
 }

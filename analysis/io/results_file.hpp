@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "granvdw/hdf5.hpp"
-#include "io/output_file.hpp"
+#include "granvdw/output_file.hpp"
 #include "io/table.hpp"
 
 namespace granvdw::io {

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/output_file.hpp"
+#include "granvdw/output_file.hpp"
 
 namespace granvdw::io {
 

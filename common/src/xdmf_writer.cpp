@@ -1,14 +1,16 @@
 #include "granvdw/xdmf_writer.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "granvdw/error.hpp"
 #include "granvdw/h5md_reader.hpp"
 #include "granvdw/hdf5.hpp"
 #include "granvdw/log.hpp"
+#include "granvdw/output_file.hpp"
 
 namespace granvdw::xdmf {
 namespace fs = std::filesystem;
@@ -18,11 +20,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -64,14 +75,14 @@ void data_item(std::ostream& o, const Array& a, int version, const std::string& 
   count[0] = 1;
   const std::vector<unsigned long long> result(a.dims.begin() + 1, a.dims.end());
   if (version >= 3) {
-    o << indent << "<DataItem " << heavy << join(result) << "\">" << source << '|' << join(start) << ':'
-      << join(stride) << ':' << join(count) << ':' << join(a.dims) << "</DataItem>\n";
+    o << indent << "<DataItem " << heavy << join(result) << "\">" << source << '|' << join(start) << ':' << join(stride)
+      << ':' << join(count) << ':' << join(a.dims) << "</DataItem>\n";
     return;
   }
   o << indent << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << join(result) << "\" Type=\"HyperSlab\" "
     << number_type(a) << ">\n"
-    << indent << "  <DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << join(start) << ' '
-    << join(stride) << ' ' << join(count) << "</DataItem>\n"
+    << indent << "  <DataItem Dimensions=\"3 " << rank << "\" Format=\"XML\">" << join(start) << ' ' << join(stride)
+    << ' ' << join(count) << "</DataItem>\n"
     << indent << "  <DataItem " << heavy << join(a.dims) << "\">" << source << "</DataItem>\n"
     << indent << "</DataItem>\n";
 }
@@ -140,6 +151,22 @@ void wall_grid(std::ostream& o, const Series& s, const Frame& f) {
     << "    </Grid>\n";
 }
 
+// The XDMF never replaces a file it points into (`xdmf t.h5 -o t.h5`, a
+// trajectory named *.xdmf): its sources, resolved from its own directory.
+void refuse_sources(const std::string& path, const Series& s) {
+  const fs::path dir = fs::absolute(path).parent_path();
+  auto check = [&](const Array& a) {
+    std::error_code ec;
+    if (!a.file.empty() && fs::equivalent(path, dir / a.file, ec))
+      fail(path, "is " + a.file + ", the data this XDMF describes; refusing to overwrite it (choose another -o)");
+  };
+  for (const Frame& f : s.frames) {
+    check(f.positions);
+    for (const Attribute& a : f.attributes) check(a.data);
+  }
+  check(s.connectivity);
+}
+
 struct DatasetInfo {
   std::vector<unsigned long long> dims;
   bool integer = false;
@@ -159,6 +186,7 @@ DatasetInfo inspect(hid_t file, const std::string& dataset, const std::string& p
 }  // namespace
 
 void write(const std::string& path, const Series& s) {
+  refuse_sources(path, s);
   std::ostringstream o;
   o << "<?xml version=\"1.0\" ?>\n"
     << "<Xdmf Version=\"" << (s.version >= 3 ? "3.0" : "2.0") << "\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n"
@@ -175,17 +203,13 @@ void write(const std::string& path, const Series& s) {
     << "  </Domain>\n"
     << "</Xdmf>\n";
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(path, "cannot write the XDMF file");
-    out << o.str();
-    out.close();
-    if (!out) fail(path, "cannot write the XDMF file");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) fail(path, "cannot write the XDMF file: " + ec.message());
+  io::OutputFile out(path);
+  std::FILE* f = out.open_stream();
+  const std::string text = o.str();
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  const std::string reason = std::strerror(errno);
+  if (std::fclose(f) != 0 || !written) fail(path, "cannot write the XDMF file: " + reason);
+  out.commit();
 }
 
 Series describe_trajectory(const H5mdReader& reader, const std::string& xdmf_path) {
@@ -239,7 +263,10 @@ Series describe_trajectory(const H5mdReader& reader, const std::string& xdmf_pat
 }
 
 std::string path_beside(const std::string& h5_path) {
-  return fs::path(h5_path).replace_extension(".xdmf").string();
+  const fs::path p(h5_path);
+  // RUN.h5 -> RUN.xdmf; any other name gets .xdmf appended, so that RUN.h5md
+  // and RUN.h5 do not share one, and a trajectory named RUN.xdmf is not its own.
+  return p.extension() == ".h5" ? fs::path(p).replace_extension(".xdmf").string() : h5_path + ".xdmf";
 }
 
 namespace {

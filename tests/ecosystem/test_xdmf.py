@@ -119,6 +119,32 @@ class XdmfFiles(Trajectory):
         self.assertFalse(os.path.exists(self.path("noframes.xdmf")))
         self.assertNotIn("warning", p.stderr)
 
+    def test_xdmf_never_replaces_the_data_it_describes(self):
+        import hashlib
+
+        def digest(path):
+            with open(path, "rb") as f:
+                return hashlib.sha256(f.read()).hexdigest()
+
+        before = digest(self.run_h5)
+        for target in (self.run_h5, os.path.join(self.dir, ".", "run.h5")):
+            p = subprocess.run([ANALYZE, "xdmf", self.run_h5, "-o", target, "-q"], capture_output=True, text=True)
+            self.assertEqual(p.returncode, 1, p.stderr)
+            self.assertIn("refusing to overwrite", p.stderr)
+            self.assertEqual(digest(self.run_h5), before)
+        # No temporary left behind by the refusals or by a write.
+        analyze(["xdmf", self.run_h5, "-o", self.path("ok.xdmf"), "-q"])
+        self.assertEqual([f for f in os.listdir(self.dir) if ".tmp" in f], [])
+
+    def test_the_simulator_keeps_a_trajectory_named_like_its_xdmf(self):
+        for name, xdmf in (("traj.xdmf", "traj.xdmf.xdmf"), ("a.h5md", "a.h5md.xdmf"), ("a.h5", "a.xdmf")):
+            out = self.path(name)
+            sim(["-o", out], ["drive.amplitude=0.46"])
+            with h5py.File(out, "r") as f:  # still the trajectory, not XML
+                self.assertEqual(f["particles/all/position/value"].shape[0], len(self.times))
+            self.assertTrue(os.path.exists(self.path(xdmf)), xdmf)
+            ET.parse(self.path(xdmf))
+
     def test_analyze_writes_xdmf_for_any_frames(self):
         out = self.path("sel.xdmf")
         analyze(["xdmf", self.run_h5, "--frames", "1::2", "-o", out, "-q"])

@@ -52,8 +52,10 @@ struct Series {
   Array connectivity;
 };
 
-// Writes `path` whole (to a temporary beside it, then renamed, so a reader
-// never sees half a file); throws granvdw::Error naming the file.
+// Writes `path` whole through io::OutputFile (a unique temporary beside it,
+// renamed when complete, so a reader never sees half a file; never over an
+// input of the command or a file the series points into); throws
+// granvdw::Error naming the file and the reason.
 void write(const std::string& path, const Series& series);
 
 // The XDMF of an H5MD trajectory: every complete frame, positions and (when
@@ -61,7 +63,7 @@ void write(const std::string& path, const Series& series);
 // in place from the file.
 Series describe_trajectory(const H5mdReader& reader, const std::string& xdmf_path);
 
-// RUN.h5 -> RUN.xdmf (the extension replaced, any other appended).
+// RUN.h5 -> RUN.xdmf; any other name gets .xdmf appended (RUN.h5md.xdmf).
 std::string path_beside(const std::string& h5_path);
 
 // Writes path_beside(h5_path) for the trajectory; a failure is a warning,

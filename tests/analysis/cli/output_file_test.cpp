@@ -6,7 +6,7 @@
 #include <string>
 
 #include "granvdw/error.hpp"
-#include "io/output_file.hpp"
+#include "granvdw/output_file.hpp"
 #include "io/results_file.hpp"
 #include "io/text_writer.hpp"
 

@@ -237,6 +237,15 @@ class SimulatedRun(TempDirTest):
             self.assertAlmostEqual(j["margin"], float(r["margin"]), delta=1e-4)
             self.assertAlmostEqual(j["evidence"]["largest_aggregate"], float(r["largest_aggregate"]), delta=1e-4)
 
+    @unittest.skipUnless(os.path.exists("/dev/full"), "needs /dev/full")
+    def test_a_report_lost_on_stdout_is_an_error(self):
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([ANALYZE, "classify", self.trajectory, "--json"], stdout=full,
+                               stderr=subprocess.PIPE, text=True)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("standard output", p.stderr)
+        self.assertIn("No space left on device", p.stderr)
+
     def test_the_model_travels_with_the_file(self):
         j = json.loads(analyze(["classify", self.trajectory, "--json"]).stdout)["parameters"]
         with h5py.File(self.trajectory, "r") as f:

@@ -1,4 +1,4 @@
-#include "io/output_file.hpp"
+#include "granvdw/output_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -25,6 +25,24 @@ std::vector<std::string>& inputs() {
 }  // namespace
 
 void protect_input(const std::string& path) { inputs().push_back(path); }
+
+void write_stdout(const std::string& text) {
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
+    const std::string reason = errno ? std::strerror(errno) : "write error";
+    std::clearerr(stdout);
+    fail("standard output", "the report was not written: " + reason);
+  }
+}
+
+void check_stdout() {
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const std::string reason = errno ? std::strerror(errno) : "write error";
+    std::clearerr(stdout);
+    fail("standard output", "the report was not written: " + reason);
+  }
+}
 
 void refuse_input_as_output(const std::string& output) {
   for (const std::string& in : inputs()) {

@@ -1,6 +1,7 @@
 #pragma once
-// Every output of granvdw-analyze is written under a temporary name in its
-// own directory and renamed over the target only when complete, so a failed
+// Every file granvdw-sim's XDMF and granvdw-analyze write is written under a
+// temporary name in its own directory and renamed over the target only when
+// complete, so a failed
 // or interrupted run leaves the previous output as it was; and no output may
 // replace one of the command's inputs (a trajectory given as -o by mistake).
 // A target that is a device or a pipe (/dev/stdout) is written directly.
@@ -14,6 +15,14 @@ namespace granvdw::io {
 void protect_input(const std::string& path);
 // Throws granvdw::Error naming `output` and the input it is.
 void refuse_input_as_output(const std::string& output);
+
+// Flushes stdout and throws granvdw::Error with the system's reason when
+// anything written to it was lost (`classify --json > full-disk/report.json`):
+// the last step of a program that reports on stdout.
+void check_stdout();
+// Writes `text` to stdout and flushes it; throws with the system's reason
+// ("No space left on device") when it did not get there.
+void write_stdout(const std::string& text);
 
 class OutputFile {
  public:
