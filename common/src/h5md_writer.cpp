@@ -212,6 +212,13 @@ void H5mdWriter::build() {
   Id edges(H5Dopen2(box, "edges", H5P_DEFAULT));
   h5::write_attr(edges, "unit", std::string("m"));
 
+  // The particles' identities, time-independent (H5MD 1.1): particle i is
+  // row i of every frame. The XDMF's vertex cells point here instead of
+  // repeating N numbers in every frame.
+  std::vector<std::uint32_t> ids(layout.n);
+  for (std::size_t i = 0; i < layout.n; ++i) ids[i] = static_cast<std::uint32_t>(i);
+  h5::write_array(all, "id", ids);
+
   const hid_t ftype = layout.double_precision ? H5T_IEEE_F64LE : H5T_IEEE_F32LE;
   const std::vector<hsize_t> row{layout.n, 3};
   create_element(all, "position", ftype, row, "m", 1, true);

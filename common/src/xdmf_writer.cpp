@@ -242,6 +242,17 @@ Series describe_trajectory(const H5mdReader& reader, const std::string& xdmf_pat
 
   const fs::path dir = fs::absolute(xdmf_path).parent_path();
   const std::string ref = fs::absolute(h5_path).lexically_relative(dir).generic_string();
+  // Identities 0 .. N-1 (granvdw-sim writes them) are the vertex cells: the
+  // XDMF points at them once instead of listing N numbers in every frame.
+  if (h5::exists(file, base + "/id")) {
+    const DatasetInfo id = inspect(file, base + "/id", h5_path);
+    if (id.integer && id.dims.size() == 1 && id.dims[0] == s.n) {
+      const auto values = h5::read_array_u32(file, base + "/id", h5_path);
+      bool identity = true;
+      for (std::size_t i = 0; identity && i < values.size(); ++i) identity = values[i] == i;
+      if (identity) s.connectivity = {ref, base + "/id", id.dims, -1, true, id.precision};
+    }
+  }
   s.info = {{"source", fs::path(h5_path).filename().string()}, {"writer", "granvdw"}};
   for (std::size_t k = 0; k < reader.n_frames(); ++k) {
     const Box box = reader.box(k);

@@ -119,6 +119,20 @@ class XdmfFiles(Trajectory):
         self.assertFalse(os.path.exists(self.path("noframes.xdmf")))
         self.assertNotIn("warning", p.stderr)
 
+    def test_vertex_cells_point_at_the_ids_once(self):
+        # The particle numbers are /particles/all/id (0 .. N-1), not N numbers in every frame.
+        with h5py.File(self.run_h5, "r") as f:
+            np.testing.assert_array_equal(f["particles/all/id"][()], np.arange(self.pos.shape[1]))
+        grids, _ = self.particle_grids(self.path("run.xdmf"))
+        for g in grids:
+            item = g.find("Topology/DataItem")
+            self.assertEqual(item.get("Format"), "HDF")
+            self.assertEqual(heavy(item, self.dir)[1:], ("/particles/all/id", None))
+        n = str(self.pos.shape[1])
+        root = ET.parse(self.path("run.xdmf")).getroot()
+        inline = [i for i in root.iter("DataItem") if i.get("Format") == "XML" and i.get("Dimensions") == n]
+        self.assertEqual(inline, [])
+
     def test_xdmf_never_replaces_the_data_it_describes(self):
         import hashlib
 
