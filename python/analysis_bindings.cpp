@@ -12,6 +12,7 @@
 #include "frame.hpp"
 #include "granvdw/box.hpp"
 #include "granvdw/error.hpp"
+#include "granvdw/log.hpp"
 #include "granvdw/version.hpp"
 #include "particle_fields.hpp"
 #include "pipeline.hpp"
@@ -342,6 +343,8 @@ void bind_analysis(py::module_& m) {
 
 PYBIND11_MODULE(_granvdw, m) {
   m.doc() = "granvdw: the analysis of granvdw-analyze as a Python module (docs/python.md)";
+  // A notebook shows no stderr: warnings become Python warnings (bindings.hpp).
+  granvdw::log::collect_warnings();
   granvdw::python::bind_analysis(m);
   granvdw::python::bind_trajectory(m);
 }

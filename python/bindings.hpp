@@ -28,6 +28,10 @@ py::array_t<Out> to_numpy(const std::vector<T>& v) {
   return to_numpy<T, Out>(std::span<const T>(v));
 }
 
+// The warnings the C++ code collected during a call (log::collect_warnings),
+// issued as Python warnings (UserWarning), which notebooks show.
+void issue_warnings();
+
 // OpenMP threads for one call, as --threads of the CLI: set for the calling
 // thread and restored afterwards (granvdw.set_num_threads sets it for good).
 class ThreadScope {

@@ -2,8 +2,10 @@
 // command starts from, cli/trajectory_input.hpp) and granvdw.classify (the
 // classify command's RunClassifier and its JSON report).
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -14,10 +16,17 @@
 #include "classify_cli.hpp"
 #include "classify_report.hpp"
 #include "granvdw/error.hpp"
+#include "granvdw/log.hpp"
 #include "phase/run_classifier.hpp"
 #include "trajectory_input.hpp"
 
 namespace granvdw::python {
+
+void issue_warnings() {
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  for (const std::string& w : log::take_warnings()) warn(w, py::module_::import("builtins").attr("UserWarning"), 2);
+}
+
 namespace {
 
 std::string shortest(double v) {
@@ -54,6 +63,19 @@ class Trajectory {
     std::vector<double> x, y, z;
     input_.reader().positions(index(i), x, y, z);
     return interleave(x, y, z);
+  }
+  // traj[a:b:c]: the frames of the slice as one (k, N, 3) array, the CLI's --frames a:b:c.
+  py::array_t<double> positions_of(const py::slice& slice) const {
+    std::size_t start = 0, stop = 0, step = 0, count = 0;
+    if (!slice.compute(size(), &start, &stop, &step, &count)) throw py::error_already_set();
+    const auto n = static_cast<py::ssize_t>(input_.reader().n_particles());
+    py::array_t<double> out({static_cast<py::ssize_t>(count), n, py::ssize_t{3}});
+    double* p = out.mutable_data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const py::array_t<double> frame = positions(static_cast<py::ssize_t>(start + k * step));
+      std::copy(frame.data(), frame.data() + 3 * n, p + k * 3 * n);
+    }
+    return out;
   }
   py::array_t<double> velocities(py::ssize_t i) const {
     if (!input_.reader().has_velocities()) fail(input_.path(), "the file stores no velocities");
@@ -94,12 +116,13 @@ class Trajectory {
   TrajectoryInput input_;
 };
 
-py::object classify(const std::string& path, std::size_t last, std::optional<std::int64_t> spacing, double spacing_time,
+py::object classify(const std::filesystem::path& file, std::size_t last, std::optional<std::int64_t> spacing, double spacing_time,
                     std::size_t min_frames, std::optional<std::int64_t> from_step, const py::object& start,
                     const py::object& until, const py::object& diameter, double rc, double dc, int xi_min,
                     const std::optional<std::string>& thresholds_file,
                     const std::optional<std::map<std::string, double>>& thresholds, const std::string& protocol,
                     double start_amplitude, bool strict, std::optional<int> threads) {
+  const std::string path = file.string();
   // The classify command's options, resolved by its own code (classify_cli.hpp).
   ClassifyCli cli;
   cli.options.last = last;
@@ -129,6 +152,8 @@ py::object classify(const std::string& path, std::size_t last, std::optional<std
   if (strict && run.classifier().phase() == Phase::undecided)
     fail(path, "undecided (--strict): " + run.classifier().remarks().front());
   const std::string report = classify_json_report(run, protocol, start_amplitude, options.thresholds);
+  for (const std::string& w : run.warnings()) log::warn(path + ": " + w);
+  issue_warnings();
   return py::module_::import("json").attr("loads")(report);
 }
 
@@ -141,9 +166,11 @@ void bind_trajectory_class(py::module_& m) {
 
 Made by granvdw.open(path). len() is the number of complete frames;
 traj[i] (negative i counts from the end; iteration works) is the (N, 3)
-float64 positions of frame i in metres, x and y wrapped into the box.)")
+float64 positions of frame i in metres, x and y wrapped into the box;
+traj[a:b:c] those of a slice of frames as one (k, N, 3) array.)")
       .def("__len__", &Trajectory::size)
       .def("__getitem__", &Trajectory::positions, py::arg("i"))
+      .def("__getitem__", &Trajectory::positions_of, py::arg("frames"))
       .def("positions", &Trajectory::positions, py::arg("i"), "(N, 3) positions of frame i (m)")
       .def("velocities", &Trajectory::velocities, py::arg("i"), "(N, 3) velocities of frame i (m/s)")
       .def(
@@ -193,9 +220,11 @@ float64 positions of frame i in metres, x and y wrapped into the box.)")
 void bind_open(py::module_& m) {
   m.def(
       "open",
-      [](const std::string& path, const py::object& diameter, const std::string& group, const py::object& walls,
-         const std::optional<std::string>& length_unit) {
-        return std::make_unique<Trajectory>(path, diameter, group, walls, length_unit);
+      [](const std::filesystem::path& path, const py::object& diameter, const std::string& group,
+         const py::object& walls, const std::optional<std::string>& length_unit) {
+        auto t = std::make_unique<Trajectory>(path.string(), diameter, group, walls, length_unit);
+        issue_warnings();  // the reader's, which TrajectoryInput reported
+        return t;
       },
       py::arg("path"), py::kw_only(), py::arg("diameter") = py::none(), py::arg("group") = "",
       py::arg("walls") = py::none(), py::arg("length_unit") = py::none(),

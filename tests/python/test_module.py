@@ -145,13 +145,34 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaises(IndexError):
             t[len(t)]
 
+    def test_notebook_conveniences(self):
+        import pathlib
+        import warnings
+        t = self.traj
+        # Slices as the CLI's --frames takes them: one (k, N, 3) array.
+        every = t[::2]
+        self.assertEqual(every.shape, (len(range(0, len(t), 2)), t.n_particles, 3))
+        for k, i in enumerate(range(0, len(t), 2)):
+            np.testing.assert_array_equal(every[k], t[i])
+        self.assertEqual(t[-2:].shape[0], 2)
+        # pathlib paths, and the reader's and classifier's warnings as Python warnings (a
+        # notebook shows no stderr): this short run is not steady.
+        self.assertEqual(granvdw.open(pathlib.Path(self.h5)).n_particles, t.n_particles)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            report = granvdw.classify(pathlib.Path(self.h5), spacing=0, last=2)
+        texts = [str(w.message) for w in caught]
+        self.assertTrue(report["warnings"])
+        self.assertEqual(texts, [f"{self.h5}: {w}" for w in report["warnings"]])
+        self.assertTrue(all(w.category is UserWarning for w in caught))
+
     def test_classify_equals_the_cli_json(self):
         options = ["--spacing", "0", "--last", "2", "--threshold", "phi_dense=0.35"]
         cli = json.loads(run([ANALYZE, "classify", self.h5, "--json", *options]).stdout)
         py = granvdw.classify(self.h5, spacing=0, last=2, thresholds={"phi_dense": 0.35})
         self.assertEqual(json.dumps(cli, sort_keys=True), json.dumps(py, sort_keys=True))
         self.assertIn(py["label"], ("cluster", "RCP-G", "PC-G", "L-G", "homogeneous-gas",
-                                    "homogeneous-liquid", "traveling-wave"))
+                                    "homogeneous-liquid", "traveling-wave", "undecided"))
         self.assertIsInstance(py["margin"], float)
         self.assertIn("evidence", py)
 
