@@ -15,6 +15,9 @@
 namespace granvdw {
 namespace {
 
+// Drive cycles an energy series must span before it can count as steady.
+constexpr double kMinCycles = 10;
+
 // The potential energy is the sum of the stored parts that exist.
 std::optional<Series> potential_energy(const TrajectoryReader& r) {
   std::optional<Series> sum;
@@ -54,7 +57,14 @@ Steadiness test_steadiness(const TrajectoryReader& r, const std::optional<Config
     SteadyState test(per_cycle);
     test.compute(s.step, s.value);
     char buf[240];
-    if (test.too_short()) {
+    // Batches shorter than a drive cycle follow the drive, not the state: a
+    // verdict needs kMinCycles whole cycles (the thesis's runs have 5000).
+    const double cycles = static_cast<double>(n) / static_cast<double>(per_cycle);
+    if (config && cycles < kMinCycles) {
+      std::snprintf(buf, sizeof buf, "%s: %.1f drive cycles are too few to tell (at least %.0f needed)", name,
+                    cycles, kMinCycles);
+      out.drifting.emplace_back(buf);
+    } else if (test.too_short()) {
       std::snprintf(buf, sizeof buf, "%s: %zu samples are too few to tell (at least %zu batches needed)", name, n,
                     SteadyState::kMinBatches);
       out.drifting.emplace_back(buf);
@@ -151,7 +161,9 @@ std::optional<Config> RunClassifier::read_config(const TrajectoryReader& reader)
       warnings_.push_back(std::string("stored configuration not readable, run parameters unknown: ") + e.what());
     }
   } else {
-    warnings_.emplace_back("no /parameters/config: run parameters unknown");
+    warnings_.emplace_back(detect_format(path_) == TrajectoryFormat::lammps_dump
+                               ? "a LAMMPS dump stores no run parameters (A, phi, the model): they are unknown"
+                               : "no /parameters/config: run parameters unknown");
   }
   return config;
 }
@@ -168,8 +180,8 @@ std::int64_t RunClassifier::spacing_steps(const TrajectoryReader& reader, const 
     dt = config->run.dt;
   if (!(dt > 0)) {
     warnings_.emplace_back(
-        "the file tells no time step: frames pooled 1000000 steps apart (1 s at dt = 1e-6 s; "
-        "give --spacing in steps)");
+        "the file tells no time step (no frame times, no stored run.dt): frames pooled 1000000 steps apart, "
+        "1 s only if dt = 1e-6 s (give --spacing in steps)");
     return 1000000;
   }
   return std::llround(options_.spacing_time / dt);
