@@ -7,13 +7,16 @@
 Input: a table of `granvdw-analyze table`. Runs of one point (seeds,
 protocols) share a marker: their common label, or -- when they disagree --
 the random start's label ringed in red (metastable, thesis 3.4.2). Rows of
-other eps, H or g than the chosen ones are left out (default: the most
-common). --energy-scale adds the contours ln(T_g/U_vdw) = -1, 0, 1 of
-`granvdw-analyze predict` (thesis fig. 3.5). Writes PREFIX.png and PREFIX.pdf.
+other eps, H, g, h0 or damping convention than the chosen ones are left out
+(default: the most common), so runs of two models never share a marker.
+--energy-scale adds the contours ln(T_g/U_vdw) = -1, 0, 1 of `granvdw-analyze
+predict` (thesis fig. 3.5), and says so when none falls on the map. Writes
+PREFIX.png and PREFIX.pdf.
 """
 import argparse
 import collections
 import csv
+import sys
 
 import numpy as np
 
@@ -32,6 +35,8 @@ def main():
     p.add_argument("--eps", help="restitution coefficient to show")
     p.add_argument("--hamaker", help="Hamaker constant to show")
     p.add_argument("--gravity", help="gravity to show")
+    p.add_argument("--h0", help="vdW cut-off h0 (m) to show")
+    p.add_argument("--damping-mass", help="dashpot convention to show (reduced, particle)")
     p.add_argument("--energy-scale", help="CSV of granvdw-analyze predict")
     a = p.parse_args()
 
@@ -40,6 +45,10 @@ def main():
     if not rows:
         raise SystemExit("%s: no rows" % a.table)
     chosen = {"eps": a.eps, "hamaker": a.hamaker, "g": a.gravity}
+    # Tables written before 0.2.0 have no model columns.
+    for key, value in (("h0", a.h0), ("damping_mass", a.damping_mass)):
+        if key in rows[0]:
+            chosen[key] = value
     for key in chosen:
         if chosen[key] is None:
             chosen[key] = most_common(rows, key)
@@ -54,9 +63,19 @@ def main():
         m = np.genfromtxt(a.energy_scale, delimiter=",", names=True)
         amps, fills = np.unique(m["A_d"]), np.unique(m["phi"])
         z = m["ln_ratio"].reshape(len(fills), len(amps))
-        cs = ax.contour(amps, fills, z, levels=[-1, 0, 1], colors="grey", linestyles=["--", ":", "--"],
-                        linewidths=0.8)
-        ax.clabel(cs, fmt={-1: "ln(T_g/U) = -1", 0: "0", 1: "1"}, fontsize=7)
+        levels = [v for v in (-1, 0, 1) if np.nanmin(z) <= v <= np.nanmax(z)]
+        if not levels:
+            # Said, not drawn silently: the window of thesis 3.3 lies outside the map.
+            print(f"{a.energy_scale}: ln(T_g/U_vdw) spans {np.nanmin(z):.2f} to {np.nanmax(z):.2f} here, so none of "
+                  "the contours -1, 0, 1 falls on the map (widen the range of granvdw-analyze predict)",
+                  file=sys.stderr)
+            ax.text(0.01, 0.99, "ln(T_g/U) from %.2f to %.2f: no contour in range" % (np.nanmin(z), np.nanmax(z)),
+                    transform=ax.transAxes, va="top", fontsize=7, color="grey")
+        else:
+            cs = ax.contour(amps, fills, z, levels=levels, colors="grey",
+                            linestyles=[{-1: "--", 0: ":", 1: "--"}[v] for v in levels],
+                            linewidths=0.8)
+            ax.clabel(cs, fmt={-1: "ln(T_g/U) = -1", 0: "0", 1: "1"}, fontsize=7)
 
     drawn = set()
     ringed = False
@@ -81,6 +100,10 @@ def main():
         title += ", Hamaker %s J" % chosen["hamaker"]
     if chosen["g"] not in ("", "0"):
         title += ", g = %s m/s$^2$" % chosen["g"]
+    if chosen.get("h0"):
+        title += ", h0 = %s m" % chosen["h0"]
+    if chosen.get("damping_mass"):
+        title += ", %s mass" % chosen["damping_mass"]
     ax.set_title(title)
     amps = [k[0] for k in points]
     fills = [k[1] for k in points]

@@ -1,6 +1,8 @@
 """The plotting scripts (scripts/plot_*.py) on a small run: what their axes
 say. Each script's main() runs here with its figure caught before saving."""
+import contextlib
 import importlib
+import io
 import os
 import subprocess
 import sys
@@ -70,6 +72,28 @@ class Plots(unittest.TestCase):
         self.assertEqual([t.get_text() for t in band.get_yticklabels()], ["labels"])
         self.assertIn("free particles (gas)", [t.get_text() for t in frac.get_legend().get_texts()])
         self.assertEqual({t.get_text().strip() for t in phi.texts}, {"RCP", "crystal"})
+
+    def test_phase_diagram_keeps_models_apart_and_says_when_no_contour_falls(self):
+        d = self._dir.name
+        table = os.path.join(d, "table.csv")
+        with open(table, "w") as f:
+            f.write("A_d,phi,eps,hamaker,g,h0,damping_mass,label,protocol\n"
+                    "0.4,0.16,0.9,8e-20,0,2e-10,reduced,RCP-G,random\n"
+                    "0.5,0.16,0.9,8e-20,0,2e-10,reduced,homogeneous-gas,random\n"
+                    "0.5,0.16,0.9,8e-20,0,3e-10,particle,PC-G,random\n"
+                    "0.6,0.16,0.9,8e-20,0,3e-10,particle,homogeneous-gas,random\n")
+        scale = os.path.join(d, "scale.csv")
+        with open(scale, "w") as f:
+            f.write("A_d,phi,ln_ratio\n" + "".join(f"{a},{p},{2 + a + p}\n" for p in (0.1, 0.2) for a in (0.3, 0.6)))
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            fig = figure_of("plot_phase_diagram", [table, "--damping-mass", "particle", "--h0", "3e-10",
+                                                   "--energy-scale", scale])
+        ax = fig.axes[0]
+        self.assertEqual(sorted(tuple(c.get_offsets()[0]) for c in ax.collections), [(0.5, 0.16), (0.6, 0.16)])
+        self.assertIn("particle mass", ax.get_title())
+        self.assertIn("no contour", " ".join(t.get_text() for t in ax.texts))
+        self.assertIn("none of the contours", err.getvalue())
 
     def test_phi_loc_time_in_seconds_with_named_references(self):
         fig = figure_of("plot_phi_loc_time", [self.obs])
