@@ -5,8 +5,8 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <charconv>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -116,10 +116,10 @@ class Trajectory {
   TrajectoryInput input_;
 };
 
-py::object classify(const std::filesystem::path& file, std::size_t last, std::optional<std::int64_t> spacing, double spacing_time,
-                    std::size_t min_frames, std::optional<std::int64_t> from_step, const py::object& start,
-                    const py::object& until, const py::object& diameter, double rc, double dc, int xi_min,
-                    const std::optional<std::string>& thresholds_file,
+py::object classify(const std::filesystem::path& file, std::size_t last, std::optional<std::int64_t> spacing,
+                    double spacing_time, std::size_t min_frames, std::optional<std::int64_t> from_step,
+                    const py::object& start, const py::object& until, const py::object& diameter, double rc, double dc,
+                    int xi_min, const std::optional<std::string>& thresholds_file,
                     const std::optional<std::map<std::string, double>>& thresholds, const std::string& protocol,
                     double start_amplitude, bool strict, std::optional<int> threads) {
   const std::string path = file.string();

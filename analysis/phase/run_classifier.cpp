@@ -61,8 +61,8 @@ Steadiness test_steadiness(const TrajectoryReader& r, const std::optional<Config
     // verdict needs kMinCycles whole cycles (the thesis's runs have 5000).
     const double cycles = static_cast<double>(n) / static_cast<double>(per_cycle);
     if (config && cycles < kMinCycles) {
-      std::snprintf(buf, sizeof buf, "%s: %.1f drive cycles are too few to tell (at least %.0f needed)", name,
-                    cycles, kMinCycles);
+      std::snprintf(buf, sizeof buf, "%s: %.1f drive cycles are too few to tell (at least %.0f needed)", name, cycles,
+                    kMinCycles);
       out.drifting.emplace_back(buf);
     } else if (test.too_short()) {
       std::snprintf(buf, sizeof buf, "%s: %zu samples are too few to tell (at least %zu batches needed)", name, n,

@@ -12,7 +12,7 @@ namespace {
 TEST(RunCost, ThesisPointAsTheThesisRanIt) {
   const Config c = parse_config("[run]\nsteps = 100_000_000\n", "t");  // frames every 5000, thermo every 1000
   const RunCost r = run_cost(c, 18090, 0, 2);
-  EXPECT_EQ(r.frames, 20001);       // steps 0, 5000, ..., 1e8
+  EXPECT_EQ(r.frames, 20001);  // steps 0, 5000, ..., 1e8
   EXPECT_EQ(r.thermo_rows, 100001);
   // float32 positions and velocities: 18090 x 3 x 4 x 2 B a frame, 16 B of walls.
   const double frames = 20001.0 * (18090 * 24 + 16), thermo = 100001.0 * 11 * 24, ckpt = 18090.0 * 17 * 8;
