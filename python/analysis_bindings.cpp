@@ -13,6 +13,7 @@
 #include "granvdw/box.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/log.hpp"
+#include "granvdw/thread_limit.hpp"
 #include "granvdw/version.hpp"
 #include "particle_fields.hpp"
 #include "pipeline.hpp"
@@ -22,7 +23,8 @@ namespace granvdw::python {
 
 ThreadScope::ThreadScope(std::optional<int> threads) : previous_(omp_get_max_threads()) {
   if (!threads) return;
-  if (*threads < 1) fail("threads", "must be a positive number, not " + std::to_string(*threads));
+  if (*threads < 1 || *threads > max_threads())
+    fail("threads", "must be 1 to " + std::to_string(max_threads()) + ", not " + std::to_string(*threads));
   omp_set_num_threads(*threads);
 }
 ThreadScope::~ThreadScope() { omp_set_num_threads(previous_); }
@@ -195,7 +197,8 @@ void bind_threads(py::module_& m) {
   m.def(
       "set_num_threads",
       [](int n) {
-        if (n < 1) fail("set_num_threads", "must be a positive number, not " + std::to_string(n));
+        if (n < 1 || n > max_threads())
+          fail("set_num_threads", "must be 1 to " + std::to_string(max_threads()) + ", not " + std::to_string(n));
         omp_set_num_threads(n);
       },
       py::arg("n"), "OpenMP threads of later computations in this Python thread (the CLI's --threads).");
@@ -345,6 +348,8 @@ PYBIND11_MODULE(_granvdw, m) {
   m.doc() = "granvdw: the analysis of granvdw-analyze as a Python module (docs/python.md)";
   // A notebook shows no stderr: warnings become Python warnings (bindings.hpp).
   granvdw::log::collect_warnings();
+  granvdw::cap_environment_threads();
+  granvdw::python::issue_warnings();
   granvdw::python::bind_analysis(m);
   granvdw::python::bind_trajectory(m);
 }

@@ -3,11 +3,13 @@
 #include <cstdio>
 
 #include "granvdw/error.hpp"
+#include "granvdw/thread_limit.hpp"
 #include "granvdw/usage.hpp"
 #include "granvdw/version.hpp"
 #include "run.hpp"
 
 int main(int argc, char** argv) {
+  granvdw::cap_environment_threads();
   CLI::App app{"granvdw-sim: vibrated granular gas with van der Waals cohesion (soft-sphere MD, H5MD output)"};
   granvdw::RunOptions opt;
   app.add_option("config", opt.config_path, "TOML configuration (see data/thesis.toml)")->required();

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "granvdw/error.hpp"
 #include "granvdw/output_file.hpp"
+#include "granvdw/thread_limit.hpp"
 #include "granvdw/usage.hpp"
 #include "granvdw/version.hpp"
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   granvdw::add_classify_command(app);
   granvdw::add_table_command(app);
   granvdw::add_predict_command(app);
+  granvdw::cap_environment_threads();
   try {
     app.parse(argc, argv);
     granvdw::io::check_stdout();

@@ -111,6 +111,18 @@ class BadInput(TempDirTest):
                 self.assert_refused(p, status, text, out)
                 self.assertFalse(os.path.exists(self.path("y.csv")))
 
+    def test_a_huge_omp_num_threads_is_capped_not_a_crash(self):
+        # Once a segmentation fault in both programs, leaving a 0-frame file and a lock.
+        env = dict(os.environ, OMP_NUM_THREADS="1000000")
+        out = self.path("threads.h5")
+        p = sim(["-o", out], check=False, env=env)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("OMP_NUM_THREADS asks for 1000000 threads", p.stderr)
+        q = subprocess.run([ANALYZE, "observables", out, "--frames", "-1", "-o", self.path("o.h5"), "-q"],
+                           capture_output=True, text=True, env=env)
+        self.assertEqual(q.returncode, 0, q.stderr)
+        self.assertIn("using", q.stderr)
+
     def test_help_and_version_still_print(self):
         for cmd in ([SIM, "--help"], [ANALYZE, "--help"], [ANALYZE, "observables", "--help"],
                     [SIM, "--version"], [ANALYZE, "--version"]):

@@ -145,6 +145,13 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaises(IndexError):
             t[len(t)]
 
+    def test_thread_counts_beyond_the_limit_are_refused(self):
+        # Once a dead interpreter (threads=10**6).
+        with self.assertRaisesRegex(granvdw.Error, "must be 1 to"):
+            granvdw.set_num_threads(10**6)
+        with self.assertRaisesRegex(granvdw.Error, "must be 1 to"):
+            granvdw.classify(self.h5, threads=10**6)
+
     def test_notebook_conveniences(self):
         import pathlib
         import warnings

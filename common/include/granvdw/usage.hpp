@@ -12,19 +12,17 @@
 #include <string>
 #include <thread>
 
+#include "granvdw/thread_limit.hpp"
+
 namespace granvdw::usage {
 
 // Exit status of a usage error; bad input (files, values) gives 1.
 constexpr int kExitStatus = 2;
 
-// --threads may ask for at most kMaxThreads, and at most kThreadsPerCore per
-// core: beyond that OpenMP spends its time creating threads (or fails to).
-constexpr long kMaxThreads = 4096, kThreadsPerCore = 64;
-
-inline long max_threads() {
-  const long cores = static_cast<long>(std::thread::hardware_concurrency());
-  return cores > 0 ? std::min(kMaxThreads, kThreadsPerCore * cores) : kMaxThreads;
-}
+// --threads may ask for at most max_threads() (thread_limit.hpp).
+using granvdw::kMaxThreads;
+using granvdw::kThreadsPerCore;
+using granvdw::max_threads;
 
 // A number v with lo < v (or lo <= v) and v <= hi; `what` completes
 // "must be ...", e.g. "a positive number".
