@@ -18,7 +18,7 @@ The sweep file (TOML) names the base configuration and the grid:
     [classify]
     last = 5                         # frames pooled (classify --last)
     thresholds = "my.toml"           # optional, relative to the sweep file
-    threshold = ["gas_min=0.03"]     # optional overrides
+    threshold = ["free_fraction_min=0.03"]  # optional overrides
     runtime = 30                     # minutes per classification (SLURM)
     mem_mb = 2000                    # per classification (SLURM)
     [simulate]
@@ -92,7 +92,17 @@ def toml_value(v):
 
 
 def fmt(v):
-    return format(v, "g") if isinstance(v, float) else str(v)
+    """A grid value in a point's name, at full precision (Python's shortest
+    repr that reads back the same float): 0.35 and 0.3500001 name two points."""
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+# The keys each table may hold (anything else is a typo, refused by name).
+TABLE_KEYS = {
+    "classify": {"last", "thresholds", "threshold", "runtime", "mem_mb", "partition"},
+    "simulate": {"threads", "runtime", "mem_mb", "partition"},
+    "slurm": {"account", "partition"},
+}
 
 
 class SweepError(ValueError):
@@ -113,6 +123,13 @@ class Sweep:
         if "base" not in data:
             raise SweepError("%s: names no base configuration (base = ...)" % where)
         self.base = (self.path.parent / data["base"]).resolve()
+        if not self.base.is_file():
+            raise SweepError("%s: base = %r: no such file %s" % (where, data["base"], self.base))
+        for table, keys in TABLE_KEYS.items():
+            unknown = set(data.get(table, {})) - keys
+            if unknown:
+                raise SweepError("%s: unknown [%s] keys %s (known: %s)"
+                                 % (where, table, ", ".join(sorted(unknown)), ", ".join(sorted(keys))))
         grid = dict(data.get("grid", {}))
         self.seeds = grid.pop("seeds", [1])
         self.protocols = grid.pop("protocols", ["random"])
@@ -127,9 +144,20 @@ class Sweep:
         if not grid.get("amplitude") or not grid.get("filling_fraction"):
             raise SweepError("%s: the grid needs amplitude and filling_fraction" % where)
         self.grid = {k: list(v) for k, v in grid.items()}
+        for key, values in list(self.grid.items()) + [("seeds", list(self.seeds))]:
+            if len(set(values)) != len(values):
+                raise SweepError("%s: [grid] %s lists a value twice: %s" % (where, key, values))
         runs = dict(data.get("runs", {}))
         self.protocol_overrides = {p: runs.pop(p, {}) for p in PROTOCOLS}
         self.overrides = runs
+        # The grid sets these for every point: a [runs] key would quietly give
+        # all points one value under names that say otherwise.
+        owned = set(GRID_KEYS.values()) | {"init.seed"}
+        for table, keys in [("runs", runs)] + [("runs.%s" % p, o) for p, o in self.protocol_overrides.items()]:
+            clash = sorted(set(keys) & owned)
+            if clash:
+                raise SweepError("%s: [%s] sets %s, which the grid sets for each point (put it in [grid])"
+                                 % (where, table, ", ".join(clash)))
         self.classify = data.get("classify", {})
         self.simulate = data.get("simulate", {})
         self.anneal = dict(data.get("anneal", {}))
@@ -139,6 +167,8 @@ class Sweep:
         self.slurm = data.get("slurm", {})
         self.points = self._points()
         self.by_name = {p.name: p for p in self.points}
+        if len(self.by_name) != len(self.points):  # names are unique when the values are (fmt)
+            raise SweepError("%s: two points share one name" % where)
 
     def _points(self):
         other_keys = [k for k in GRID_KEYS if k in self.grid and k != "amplitude"]

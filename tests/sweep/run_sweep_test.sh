@@ -6,7 +6,8 @@
 #    runs started from the random run at the higher A;
 # 2. a second invocation has nothing to do (finished points are kept);
 # 3. a sweep with a point the simulator rejects still classifies the other
-#    point and writes the table with a failed row;
+#    point and writes the table with a failed row; scripts/sweep retries it,
+#    exits non-zero and keeps the sweep and bin of a user's --config;
 # 4. the same through the SLURM profile, with sbatch/sacct stand-ins that run
 #    the job scripts locally.
 # Exits 77 (skipped) without snakemake or Debian's matplotlib.
@@ -61,6 +62,14 @@ grep -q ",failed," "$table" || fail "no failed row"
 grep -q "random sequential placement" "$table" || fail "the failed row does not say why"
 [[ $(grep -c ",homogeneous-gas,\|,cluster,\|,RCP-G,\|,PC-G,\|,homogeneous-liquid," "$table") == 1 ]] ||
   fail "the good point was not classified"
+
+echo "3b. scripts/sweep: a failed point retried, the exit status non-zero, a user's --config merged"
+status=0
+"$repo/scripts/sweep" "$repo/tests/sweep/failing.toml" -o "$work/failing" --bin "$build" -j 2 \
+  -- --config retry_failed=true >"$work/failing-sweep.log" 2>&1 || status=$?
+((status != 0)) || { cat "$work/failing-sweep.log"; fail "scripts/sweep exited 0 with a failed point"; }
+grep -q "failed points: 1" "$work/failing-sweep.log" || fail "scripts/sweep did not name its failed points"
+grep -q "random sequential placement" "$work/failing/logs/"*.sim.log || fail "the failed point was not retried"
 
 echo "4. through the SLURM profile"
 fake="$work/fake-slurm"

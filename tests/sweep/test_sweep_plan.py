@@ -14,13 +14,14 @@ import point  # noqa: E402
 
 
 def sweep(text):
-    f = tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False)
-    f.write(textwrap.dedent(text))
-    f.close()
-    try:
-        return Sweep(f.name)
-    finally:
-        os.unlink(f.name)
+    """The Sweep of a sweep file written with a base.toml beside it."""
+    with tempfile.TemporaryDirectory() as d:
+        with open(os.path.join(d, "base.toml"), "w") as f:
+            f.write("[run]\nsteps = 100\n")
+        path = os.path.join(d, "sweep.toml")
+        with open(path, "w") as f:
+            f.write(textwrap.dedent(text))
+        return Sweep(path)
 
 
 GRID = """
@@ -96,9 +97,31 @@ class Plan(unittest.TestCase):
         with self.assertRaises(SweepError):
             sweep('base = "b.toml"\nbsae = 1\n[grid]\namplitude = [0.3]\nfilling_fraction = [0.1]\n')
 
+    def test_what_was_taken_silently_is_refused_by_name(self):
+        cases = [
+            ('base = "missing.toml"\n[grid]\namplitude = [0.3]\nfilling_fraction = [0.1]\n', "no such file"),
+            (GRID % '["random"]' + '\n[classify]\nlsat = 7\n', "unknown [classify] keys lsat"),
+            (GRID % '["random"]' + '\n[simulate]\nthread = 2\n', "unknown [simulate] keys thread"),
+            (GRID.replace('"run.steps" = 1000', '"drive.amplitude" = 0.4') % '["random"]',
+             "[runs] sets drive.amplitude"),
+            (GRID.replace('"run.steps" = 500', '"init.seed" = 3') % '["random"]', "[runs.anneal] sets init.seed"),
+            (GRID.replace("[0.5, 0.3, 0.4]", "[0.3, 0.3]") % '["random"]', "lists a value twice"),
+        ]
+        for text, message in cases:
+            with self.subTest(message=message):
+                with self.assertRaises(SweepError) as e:
+                    sweep(text)
+                self.assertIn(message, str(e.exception))
+
+    def test_near_equal_values_name_two_points(self):
+        s = sweep(GRID.replace("[0.5, 0.3, 0.4]", "[0.35, 0.3500001]") % '["random"]')
+        self.assertEqual(len(s.points), 4)
+        self.assertIn("A0.3500001_fil0.16_res0.9_s1_random", s.by_name)
+        self.assertIn("A0.35_fil0.16_res0.9_s1_random", s.by_name)
+
     def test_classify_arguments(self):
-        s = sweep(GRID % '["random"]' + '\n[classify]\nlast = 7\nthreshold = ["gas_min=0.05"]\n')
-        self.assertEqual(s.classify_args(), ["--last", "7", "--threshold", "gas_min=0.05"])
+        s = sweep(GRID % '["random"]' + '\n[classify]\nlast = 7\nthreshold = ["free_fraction_min=0.05"]\n')
+        self.assertEqual(s.classify_args(), ["--last", "7", "--threshold", "free_fraction_min=0.05"])
 
 
 class AnnealStart(unittest.TestCase):
