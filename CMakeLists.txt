@@ -74,9 +74,15 @@ if(GRANVDW_BENCH)
   endif()
 endif()
 
-install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw)
+# The validation records (checkpoints, series) and the scripts that need a
+# source tree (building, testing, linting, benchmarking) stay out of the
+# installed tree; the docs go in, where --help and the man pages point.
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw PATTERN "validation" EXCLUDE)
 install(DIRECTORY scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/scripts USE_SOURCE_PERMISSIONS
-        PATTERN "__pycache__" EXCLUDE)
+        PATTERN "__pycache__" EXCLUDE PATTERN "demo" EXCLUDE PATTERN "test" EXCLUDE PATTERN "lint" EXCLUDE
+        PATTERN "lint-baseline.txt" EXCLUDE PATTERN "bench-sim" EXCLUDE PATTERN "install-deps" EXCLUDE)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY workflow/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granvdw/workflow USE_SOURCE_PERMISSIONS
         PATTERN "__pycache__" EXCLUDE)
 

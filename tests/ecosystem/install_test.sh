@@ -22,8 +22,13 @@ share="$prefix/share/granvdw"
 for f in bin/granvdw-sim bin/granvdw-analyze share/granvdw/scripts/sweep share/granvdw/workflow/Snakefile \
          share/granvdw/workflow/profiles/slurm-executor/config.yaml share/granvdw/sweeps/tiny.toml \
          share/granvdw/demo.toml share/bash-completion/completions/granvdw-sim \
-         share/bash-completion/completions/granvdw-analyze; do
+         share/bash-completion/completions/granvdw-analyze share/doc/granvdw/model.md \
+         share/doc/granvdw/phases.md share/doc/granvdw/README.md share/doc/granvdw/LICENSE; do
   [[ -e "$prefix/$f" ]] || fail "not installed: $f"
+done
+# What needs a source tree stays out: the build, test, lint and benchmark scripts, the validation records.
+for f in scripts/demo scripts/test scripts/lint scripts/bench-sim scripts/install-deps validation; do
+  [[ ! -e "$share/$f" ]] || fail "installed, though it needs a source tree: $f"
 done
 if grep -q "^HELP2MAN:FILEPATH=/" "$build/CMakeCache.txt"; then
   for tool in granvdw-sim granvdw-analyze; do
