@@ -24,9 +24,13 @@ int main(int argc, char** argv) {
   granvdw::add_table_command(app);
   granvdw::add_predict_command(app);
   granvdw::cap_environment_threads();
+  // A command's files appear together when it succeeds, or not at all.
+  granvdw::io::install_signal_cleanup();
+  granvdw::io::Transaction outputs;
   try {
     app.parse(argc, argv);
     granvdw::io::check_stdout();
+    outputs.commit();
   } catch (const CLI::ParseError& e) {
     return granvdw::usage::exit_for(app, e, "granvdw-analyze");
   } catch (const std::exception& e) {

@@ -3,11 +3,15 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "granvdw/error.hpp"
@@ -22,7 +26,86 @@ std::vector<std::string>& inputs() {
   return paths;
 }
 
+// Temporaries a signal handler may remove: fixed slots of C strings, so the
+// handler touches no allocator. A command has far fewer outputs at once.
+constexpr std::size_t kSlots = 256, kPathMax = 4096;
+std::array<std::array<char, kPathMax>, kSlots> g_temp_paths;
+std::array<std::atomic<bool>, kSlots> g_temp_used{};
+
+int remember_temp(const std::string& path) {
+  if (path.size() >= kPathMax) return -1;
+  for (std::size_t i = 0; i < kSlots; ++i) {
+    bool expected = false;
+    if (g_temp_used[i].compare_exchange_strong(expected, true)) {
+      std::memcpy(g_temp_paths[i].data(), path.c_str(), path.size() + 1);
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+void forget_temp(int slot) {
+  if (slot >= 0) g_temp_used[static_cast<std::size_t>(slot)] = false;
+}
+
+extern "C" void remove_temps_and_die(int sig) {
+  for (std::size_t i = 0; i < kSlots; ++i)
+    if (g_temp_used[i]) ::unlink(g_temp_paths[i].data());
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+// The open transaction: finished temporaries waiting to be renamed, and the
+// targets of every output opened under it.
+struct Pending {
+  std::string temp, final, path;
+  int slot = -1;
+};
+struct Batch {
+  std::vector<Pending> finished;
+  std::vector<std::string> targets;
+};
+Batch* g_batch = nullptr;
+
+void rename_over(const Pending& p) {
+  refuse_input_as_output(p.path);  // an input may have appeared under this name meanwhile
+  if (std::rename(p.temp.c_str(), p.final.c_str()) != 0)
+    fail(p.path, std::string("cannot replace with the finished output: ") + std::strerror(errno));
+}
+
 }  // namespace
+
+Transaction::Transaction() {
+  if (g_batch) fail("output", "a command's outputs are already in a transaction");
+  g_batch = new Batch;
+}
+
+Transaction::~Transaction() {
+  if (!g_batch) return;
+  for (const Pending& p : g_batch->finished) {
+    ::unlink(p.temp.c_str());
+    forget_temp(p.slot);
+  }
+  delete g_batch;
+  g_batch = nullptr;
+}
+
+void Transaction::commit() {
+  if (!g_batch) return;
+  Batch* b = g_batch;
+  for (std::size_t i = 0; i < b->finished.size(); ++i) {
+    rename_over(b->finished[i]);
+    forget_temp(b->finished[i].slot);
+    b->finished[i].temp.clear();
+  }
+  b->finished.clear();
+  delete b;
+  g_batch = nullptr;
+}
+
+void install_signal_cleanup() {
+  std::signal(SIGINT, remove_temps_and_die);
+  std::signal(SIGTERM, remove_temps_and_die);
+}
 
 void protect_input(const std::string& path) { inputs().push_back(path); }
 
@@ -74,6 +157,13 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
     if (!ec) target = real;
   }
   final_ = target.string();
+  if (g_batch) {
+    const std::string key = fs::weakly_canonical(target, ec).string();
+    for (const std::string& other : g_batch->targets)
+      if (other == key)
+        fail(path_, "is also another output of this command (" + other + "); give each output its own path");
+    g_batch->targets.push_back(key);
+  }
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) fail(path_, "cannot create: no directory " + dir.string());
   // Same directory, so that the rename is atomic; mode 0666 less the umask,
@@ -90,11 +180,13 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
       fail(path_, "cannot create: " + reason);
     }
   }
+  slot_ = remember_temp(temp_);
 }
 
 OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!committed_ && !direct_ && !temp_.empty()) ::unlink(temp_.c_str());
+  if (!committed_) forget_temp(slot_);
 }
 
 std::FILE* OutputFile::open_stream() {
@@ -115,9 +207,13 @@ void OutputFile::commit() {
     committed_ = true;
     return;
   }
-  refuse_input_as_output(path_);  // an input may have appeared under this name meanwhile
-  if (std::rename(temp_.c_str(), final_.c_str()) != 0)
-    fail(path_, std::string("cannot replace with the finished output: ") + std::strerror(errno));
+  const Pending p{temp_, final_, path_, slot_};
+  if (g_batch) {
+    g_batch->finished.push_back(p);  // renamed with the others (Transaction::commit)
+  } else {
+    rename_over(p);
+    forget_temp(slot_);
+  }
   committed_ = true;
 }
 

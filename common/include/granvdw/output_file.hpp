@@ -24,6 +24,26 @@ void check_stdout();
 // ("No space left on device") when it did not get there.
 void write_stdout(const std::string& text);
 
+// All outputs of one command, committed together: while a Transaction is
+// alive, OutputFile::commit() keeps the finished file under its temporary
+// name, and Transaction::commit() renames them all once every one was
+// written. A command that fails on its second output (or is interrupted)
+// leaves its first target as it was. Two outputs of one command naming one
+// file are refused when the second is opened. SIGINT and SIGTERM remove the
+// temporaries of a command still writing (install_signal_cleanup).
+class Transaction {
+ public:
+  Transaction();
+  ~Transaction();  // without commit(): removes every temporary, targets untouched
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void commit();
+};
+
+// SIGINT/SIGTERM: remove the temporaries of unfinished outputs, then die of
+// the signal as before (exit status 128 + signal).
+void install_signal_cleanup();
+
 class OutputFile {
  public:
   // Creates the (empty) temporary file; throws with the reason when the
@@ -42,8 +62,8 @@ class OutputFile {
   void commit();
 
  private:
-  std::string path_, temp_, final_;  // final_: path_ with a last link resolved
-  int fd_ = -1;
+  std::string path_, temp_, final_;          // final_: path_ with a last link resolved
+  int fd_ = -1, slot_ = -1;                  // slot_: where a signal handler finds the temporary
   bool committed_ = false, direct_ = false;  // direct_: a device or pipe, no temporary
 };
 

@@ -246,6 +246,48 @@ class SimulatedRun(TempDirTest):
         self.assertIn("standard output", p.stderr)
         self.assertIn("No space left on device", p.stderr)
 
+    def test_a_commands_outputs_appear_together_or_not_at_all(self):
+        import hashlib
+        out = self.path("o.h5")
+        analyze(["observables", self.trajectory, "--frames", "-1", "-o", out, "-q"])
+        with open(out, "rb") as f:
+            before = hashlib.sha256(f.read()).hexdigest()
+        blocker = self.path("notadir")
+        with open(blocker, "w") as f:
+            f.write("a file where the CSV directory should be\n")
+        # The second output fails: the first, already written, is not replaced.
+        p = analyze(["observables", self.trajectory, "--frames", ":", "-o", out, "--csv", blocker, "-q"],
+                    check=False)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        with open(out, "rb") as f:
+            self.assertEqual(hashlib.sha256(f.read()).hexdigest(), before)
+        self.assertEqual([f for f in os.listdir(self.dir) if ".tmp-" in f], [])
+        # Two outputs given one path: refused, not "the later wins".
+        t = self.path("t.csv")
+        p = analyze(["table", self.trajectory, "-o", t, "--boundary", os.path.join(self.dir, ".", "t.csv")],
+                    check=False)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertIn("is also another output of this command", p.stderr)
+        self.assertFalse(os.path.exists(t))
+
+    def test_an_interrupted_command_leaves_no_temporary(self):
+        import signal
+        import time
+        big = os.path.join(os.environ["GRANVDW_SOURCE_DIR"], "tests", "analysis", "phase", "corpus",
+                           "sim-L160-A0.35-h0.20-dt2.h5")  # 18090 particles: the analysis takes a while
+        out = self.path("particles.csv")
+        p = subprocess.Popen([ANALYZE, "particles", big, "--frames", ":", "-o", out, "-q", "--threads", "1"],
+                             stderr=subprocess.PIPE, text=True)
+        deadline = time.time() + 20
+        while time.time() < deadline and not [f for f in os.listdir(self.dir) if ".tmp-" in f]:
+            time.sleep(0.005)
+        self.assertTrue([f for f in os.listdir(self.dir) if ".tmp-" in f], "the temporary never appeared")
+        p.send_signal(signal.SIGINT)
+        p.wait(timeout=20)
+        self.assertEqual(p.returncode, -signal.SIGINT)
+        self.assertEqual([f for f in os.listdir(self.dir) if ".tmp-" in f], [])
+        self.assertFalse(os.path.exists(out))
+
     def test_the_model_travels_with_the_file(self):
         j = json.loads(analyze(["classify", self.trajectory, "--json"]).stdout)["parameters"]
         with h5py.File(self.trajectory, "r") as f:
