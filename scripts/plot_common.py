@@ -1,8 +1,14 @@
 """What the plot_*.py scripts share: saving, run parameters, phase styles."""
 import math
+import sys
 
-import h5py
-import matplotlib
+try:
+    import h5py
+    import matplotlib
+except ImportError as missing:  # a python3 first on PATH that is not Debian's
+    raise SystemExit(f"{sys.executable} has no {missing.name}: run the scripts with Debian's /usr/bin/python3 "
+                     "(their first line names it; scripts/install-deps installs python3-h5py, python3-numpy and "
+                     "python3-matplotlib), or install h5py, numpy and matplotlib into this Python")
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

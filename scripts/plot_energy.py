@@ -9,6 +9,7 @@ the JSON report of `granvdw-analyze classify` the start of the steady part
 (dashed) and the frames it pooled (shaded) are marked. Writes PREFIX.png and
 PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 import json
 

@@ -8,6 +8,7 @@ Filled where -1 <= ln(T_g/U_vdw) <= 1, the region where cohesion competes
 with the drive; contour lines over the whole map. Writes PREFIX.png and
 PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 
 import numpy as np

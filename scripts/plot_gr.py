@@ -15,6 +15,7 @@ uniform gas's by <n(z)^2> / <n(z)>^2, and g levels off there, not at 1 (1.1
 to 1.2 for the demo gas). That level, from the observables' z profile, is
 drawn dashed in the curve's colour.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 import os
 

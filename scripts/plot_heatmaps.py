@@ -10,6 +10,7 @@ frames it was made from, at the A/d of its source run (read from the run's
 /parameters). --phi keeps the runs within 0.002 of it (default: all, which
 should share one phi). Writes PREFIX.png and PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 import os
 

@@ -11,6 +11,7 @@ part), the largest aggregate, the crystalline share of the dense part and
 the dense mode's phi_pmax against time (random close packing 0.64 and the
 crystal 0.74 marked). Writes PREFIX.png and PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 import csv
 import os

@@ -13,6 +13,7 @@ other eps, H, g, h0 or damping convention than the chosen ones are left out
 predict` (thesis fig. 3.5), and says so when none falls on the map. Writes
 PREFIX.png and PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 import collections
 import csv

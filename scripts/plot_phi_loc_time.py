@@ -11,6 +11,7 @@ SI prefix that fits (pJ, nJ, ...); right: each frame's phi_loc distribution
 as a row of a heat map, time upwards, with random close packing (RCP, 0.64)
 and the fcc/hcp crystal (0.74) marked. Writes PREFIX.png and PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 
 import h5py

@@ -13,6 +13,7 @@ along x averaged over the frames, with the box's mean: a plug beside a gas is
 a plateau near its packing above a gas floor, a homogeneous state the mean.
 Writes PREFIX.png and PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 
 import h5py

@@ -16,6 +16,7 @@ is large and means nothing) are drawn light grey. With --run the walls of the
 frame are drawn and its time is in the title. With --frame the CSV may hold
 several frames. Writes PREFIX.png and PREFIX.pdf.
 """
+import plot_common  # noqa: F401  (first: it names the Python that lacks h5py or matplotlib)
 import argparse
 
 import numpy as np

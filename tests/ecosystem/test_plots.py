@@ -95,6 +95,15 @@ class Plots(unittest.TestCase):
         self.assertIn("no contour", " ".join(t.get_text() for t in ax.texts))
         self.assertIn("none of the contours", err.getvalue())
 
+    def test_a_python_without_h5py_is_named(self):
+        # -S: no site-packages, as a python3 first on PATH that is not Debian's.
+        p = subprocess.run(["/usr/bin/python3", "-S", os.path.join(SOURCE, "scripts", "plot_run.py"), self.obs],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("has no h5py", p.stderr)
+        self.assertIn("/usr/bin/python3", p.stderr)
+        self.assertNotIn("Traceback", p.stderr)
+
     def test_phi_loc_time_in_seconds_with_named_references(self):
         fig = figure_of("plot_phi_loc_time", [self.obs])
         ax_e, ax_p = fig.axes[:2]
