@@ -48,22 +48,25 @@ def main():
         raise SystemExit("no run at that phi")
     runs.sort(key=lambda r: r[0]["A_d"])
     amps = np.array([r[0]["A_d"] for r in runs])
-    # Column edges halfway between amplitudes (a lone run gets +-0.05).
-    if len(amps) > 1:
-        mid = 0.5 * (amps[1:] + amps[:-1])
-        a_edges = np.concatenate([[2 * amps[0] - mid[0]], mid, [2 * amps[-1] - mid[-1]]])
-    else:
-        a_edges = np.array([amps[0] - 0.05, amps[0] + 0.05])
+    # Every column equally wide, centred on its A/d: the closest spacing (a
+    # lone run 0.1); unevenly spaced runs leave white gaps between columns
+    # rather than columns that look like more (or less) data.
+    width = float(np.min(np.diff(amps))) if len(amps) > 1 else 0.1
+    a_edges = np.ravel(np.column_stack([amps - width / 2, amps + width / 2]))
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4), constrained_layout=True)
     for ax, (q, title) in zip(axes, QUANTITIES):
         edges = runs[0][1][q][0]
         density = np.array([r[1][q][1] for r in runs]).T  # bins x runs
-        positive = density[density > 0]
+        # A column per run and an empty one in each gap between neighbours.
+        gaps = np.full((density.shape[0], 2 * len(runs) - 1), np.nan)
+        gaps[:, ::2] = density
+        density = gaps
+        positive = density[np.isfinite(density) & (density > 0)]
         norm = colors.LogNorm(vmin=max(positive.min(), positive.max() * 1e-4), vmax=positive.max()) \
             if positive.size else None
-        mesh = ax.pcolormesh(a_edges, edges, np.ma.masked_less_equal(density, 0), norm=norm, cmap="viridis",
-                             shading="flat")
+        mesh = ax.pcolormesh(a_edges, edges, np.ma.masked_invalid(np.ma.masked_less_equal(density, 0)), norm=norm,
+                             cmap="viridis", shading="flat")
         fig.colorbar(mesh, ax=ax, label="probability density")
         ax.set_xlabel("A / d")
         ax.set_ylabel(title)

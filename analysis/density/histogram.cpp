@@ -23,12 +23,13 @@ Histogram::Histogram(double lo, double hi, std::size_t nbins)
 
 void Histogram::add(double value) {
   if (std::isnan(value)) fail("histogram", "value is not a number");
+  // The last bin is closed: hi itself, and what rounding puts a hair past it
+  // (q6 = 1 of a particle with one neighbour), belong to it.
   if (value < lo_) {
     ++frame_.underflow;
-  } else if (value >= hi_) {
+  } else if (value > hi_ + 1e-12 * (hi_ - lo_)) {
     ++frame_.overflow;
   } else {
-    // Rounding can put a value just below hi at index nbins.
     const auto b = static_cast<std::size_t>((value - lo_) / width_);
     ++frame_.bins[std::min(b, nbins() - 1)];
   }

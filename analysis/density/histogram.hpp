@@ -3,8 +3,9 @@
 // phi_loc over the last steady snapshots, and its dense-mode peak phi_pmax
 // (docs/model.md section 5).
 //
-// Bins cover [lo, hi) with equal widths. Values below lo or at/above hi are
-// not dropped: they are counted as underflow and overflow, so a caller can
+// Bins cover [lo, hi] with equal widths, the last one closed (a bounded
+// quantity's maximum, q6 = 1 or phi_loc = 1, is in range). Values below lo
+// or above hi are not dropped: they are counted as underflow and overflow, so a caller can
 // tell a range that is too narrow from an empty one. NaN is an error.
 #include <cstddef>
 #include <cstdint>

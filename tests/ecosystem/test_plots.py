@@ -104,6 +104,30 @@ class Plots(unittest.TestCase):
         self.assertIn("/usr/bin/python3", p.stderr)
         self.assertNotIn("Traceback", p.stderr)
 
+    def test_heatmap_columns_are_equally_wide_around_their_amplitudes(self):
+        import shutil
+        import h5py
+        observables = []
+        for amp in (0.3, 0.4, 0.6):  # unevenly spaced: a gap between 0.4 and 0.6
+            run = os.path.join(self._dir.name, f"run{amp}.h5")
+            shutil.copy(self.traj, run)
+            with h5py.File(run, "a") as f:
+                f["parameters/drive"].attrs["amplitude"] = amp
+            obs = os.path.join(self._dir.name, f"obs{amp}.h5")
+            shutil.copy(self.obs, obs)
+            with h5py.File(obs, "a") as f:
+                f.attrs["source"] = run
+            observables.append(obs)
+        fig = figure_of("plot_heatmaps", observables)
+        mesh = fig.axes[0].collections[0]
+        x = np.unique(np.round(mesh.get_coordinates()[..., 0], 12))
+        np.testing.assert_allclose(x, [0.25, 0.35, 0.45, 0.55, 0.65])
+        mask = np.ma.getmaskarray(mesh.get_array()).reshape(-1, 5)
+        # Columns: the three runs at 0, 2, 4; between them an empty one (of no width between the
+        # neighbours 0.3 and 0.4, 0.1 wide in the gap between 0.4 and 0.6).
+        self.assertTrue(mask[:, 1].all() and mask[:, 3].all())
+        self.assertFalse(mask[:, 0].all() or mask[:, 2].all() or mask[:, 4].all())
+
     def test_phi_loc_time_in_seconds_with_named_references(self):
         fig = figure_of("plot_phi_loc_time", [self.obs])
         ax_e, ax_p = fig.axes[:2]

@@ -13,6 +13,15 @@
 namespace granvdw {
 namespace {
 
+TEST(Histogram, TheLastBinHoldsTheMaximumAndItsRounding) {
+  // q6 = 1 (one neighbour) computed as 1 + 2e-16 or 1 - 1e-16: all in the top bin.
+  Histogram h(0.0, 1.0, 100);
+  h.add(std::vector<double>{1.0, std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), 1.001});
+  h.end_frame();
+  EXPECT_EQ(h.counts().bins.back(), 3u);
+  EXPECT_EQ(h.counts().overflow, 1u);
+}
+
 TEST(Histogram, CountsUnderAndOverflowAndKeepsFramesApart) {
   Histogram h(0.0, 1.0, 4);
   h.add(std::vector<double>{0.1, 0.3, 0.3, -0.2, 1.0, 7.0});
@@ -21,15 +30,15 @@ TEST(Histogram, CountsUnderAndOverflowAndKeepsFramesApart) {
   h.add(0.0);
 
   EXPECT_EQ(h.frames(), 1u);
-  EXPECT_EQ(h.counts().bins, (std::vector<std::uint64_t>{1, 2, 0, 0}));
+  EXPECT_EQ(h.counts().bins, (std::vector<std::uint64_t>{1, 2, 0, 1}));  // hi itself: the last bin, closed
   EXPECT_EQ(h.counts().underflow, 1u);
-  EXPECT_EQ(h.counts().overflow, 2u);  // hi itself is outside [lo, hi)
+  EXPECT_EQ(h.counts().overflow, 1u);
   EXPECT_EQ(h.frame_counts().bins, (std::vector<std::uint64_t>{1, 0, 0, 1}));
   EXPECT_EQ(h.frame_counts().underflow + h.frame_counts().overflow, 0u);
 
   h.end_frame();
   EXPECT_EQ(h.frames(), 2u);
-  EXPECT_EQ(h.counts().bins, (std::vector<std::uint64_t>{2, 2, 0, 1}));
+  EXPECT_EQ(h.counts().bins, (std::vector<std::uint64_t>{2, 2, 0, 2}));
   EXPECT_EQ(h.frame_counts().in_range(), 0u);
   EXPECT_DOUBLE_EQ(h.centers()[3], 0.875);
 }
