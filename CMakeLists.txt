@@ -104,11 +104,18 @@ if(HELP2MAN)
     else()
       set(what "structure and phase observables of a granular trajectory (H5MD)")
     endif()
+    # granvdw-analyze's subcommands each get their options in the page.
+    set(include ${PROJECT_BINARY_DIR}/man/${tool}.h2m)
+    set(subcommands "")
+    if(tool STREQUAL granvdw-analyze)
+      set(subcommands particles observables xyz xdmf classify table predict)
+    endif()
     add_custom_command(OUTPUT ${page}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
+      COMMAND ${PROJECT_SOURCE_DIR}/cmake/man_subcommands.sh $<TARGET_FILE:${tool}> ${include} ${subcommands}
       COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section=1 --source=granvdw "--name=${what}"
-              --version-string=${PROJECT_VERSION} --output=${page} $<TARGET_FILE:${tool}>
-      DEPENDS ${tool}
+              --version-string=${PROJECT_VERSION} --include=${include} --output=${page} $<TARGET_FILE:${tool}>
+      DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/cmake/man_subcommands.sh
       COMMENT "help2man ${tool}"
       VERBATIM)
     list(APPEND man_pages ${page})

@@ -34,6 +34,10 @@ if grep -q "^HELP2MAN:FILEPATH=/" "$build/CMakeCache.txt"; then
   for tool in granvdw-sim granvdw-analyze; do
     grep -q "^\.SH NAME" "$prefix/share/man/man1/$tool.1" || fail "no man page for $tool"
   done
+  # The subcommands' options are in granvdw-analyze's page.
+  for option in "\-\-series" "\-\-particles" "\-\-boundary"; do
+    grep -q -- "$option" "$prefix/share/man/man1/granvdw-analyze.1" || fail "man page without $option"
+  done
 fi
 
 # One point, from the installed demo configuration.
