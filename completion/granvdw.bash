@@ -38,13 +38,22 @@ _granvdw_analyze() {
   fi
   case $prev in
     -o | --output | --particles | --markdown | --boundary) _granvdw_files '*.*'; return ;;
-    --csv) compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur")); return ;;
-    --frames | --diameter | --group | --walls | --length-unit | --rc | --dc | --xi-min | --threads | --bins | --rdf-max | --rdf-bins | --x-bin | --z-bin) return ;;
+    --thresholds) _granvdw_files '*.toml'; return ;;
+    --csv)  # observables: a directory of tables; classify: a one-row table
+      if [[ $sub == observables ]]; then
+        compopt -o filenames 2>/dev/null; COMPREPLY=($(compgen -d -- "$cur"))
+      else
+        _granvdw_files '*.csv'
+      fi
+      return ;;
+    --frames | --diameter | --group | --walls | --length-unit | --rc | --dc | --xi-min | --threads | --bins | \
+      --rdf-max | --rdf-bins | --x-bin | --z-bin | --from | --until | --series | --from-step | --spacing | \
+      --spacing-time | --last | --min-frames | --threshold | --protocol | --start-amplitude) return ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$(_granvdw_help_options "${COMP_WORDS[0]}" "$sub")" -- "$cur"))
   elif [[ $sub == table ]]; then
-    _granvdw_files '*.@(csv|json)'
+    _granvdw_files '*.@(h5|h5md|dump|lammpstrj|atom|gz|csv)'  # runs, or tables to merge
   elif [[ $sub == predict ]]; then
     _granvdw_files '*.toml'
   else

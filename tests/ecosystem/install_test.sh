@@ -76,11 +76,15 @@ grep -q "simulate" "$work/dry.log" || fail "the dry run lists no simulate job"
 [[ ! -e "$work/dry/runs" ]] || fail "the dry run ran something"
 
 # Completion from the installed file, against the installed programs.
+touch "$work/o.h5"  # table takes runs as well as tables
 got=$(PATH="$prefix/bin:/usr/bin:/bin" bash -c '
   shopt -s extglob
   source "$1/share/bash-completion/completions/granvdw-analyze"
   COMP_WORDS=(granvdw-analyze x); COMP_CWORD=1; _granvdw_analyze; echo "${COMPREPLY[*]}"
   COMP_WORDS=(granvdw-analyze xdmf --par); COMP_CWORD=2; _granvdw_analyze; echo "${COMPREPLY[*]}"
-  COMP_WORDS=(granvdw-sim --res); COMP_CWORD=1; _granvdw_sim; echo "${COMPREPLY[*]}"' _ "$prefix")
-[[ $got == $'xyz xdmf\n--particles\n--resume' ]] || fail "completion gave: $got"
+  COMP_WORDS=(granvdw-sim --res); COMP_CWORD=1; _granvdw_sim; echo "${COMPREPLY[*]}"
+  COMP_WORDS=(granvdw-analyze classify --ser); COMP_CWORD=2; _granvdw_analyze; echo "${COMPREPLY[*]}"
+  cd "$2" && COMP_WORDS=(granvdw-analyze table o); COMP_CWORD=2; _granvdw_analyze; echo "${COMPREPLY[*]}"' \
+  _ "$prefix" "$work")
+[[ $got == $'xyz xdmf\n--particles\n--resume\n--series\no.h5 out' ]] || fail "completion gave: $got"
 echo "installed tree: all passed"
