@@ -24,7 +24,7 @@ namespace granvdw::python {
 
 void issue_warnings() {
   const py::object warn = py::module_::import("warnings").attr("warn");
-  for (const std::string& w : log::take_warnings()) warn(w, py::module_::import("builtins").attr("UserWarning"), 2);
+  for (const std::string& w : log::take_warnings()) warn(w, py::module_::import("builtins").attr("UserWarning"), 1);
 }
 
 namespace {
