@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -94,6 +95,7 @@ class PyFrameAnalysis {
     computed_ = true;
   }
 
+  bool computed() const { return computed_; }
   const FrameAnalysis& analysis() const {
     if (!computed_) fail("FrameAnalysis", "no frame computed yet: call compute(positions) first");
     return analysis_;
@@ -293,18 +295,19 @@ void bind_frame_results(py::class_<PyFrameAnalysis>& fa) {
 // FrameAnalysis: settings, compute(), one property per particle field, and
 // the whole-frame results.
 void bind_frame_analysis(py::module_& m) {
-  auto fa = py::class_<PyFrameAnalysis>(m, "FrameAnalysis", kFrameAnalysisDoc)
-                .def(py::init<const Box&, double, double, double, int>(), py::arg("box"), py::arg("diameter"),
-                     py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6)
-                .def(
-                    "compute",
-                    [](py::object self, const py::array_t<double, py::array::c_style | py::array::forcecast>& positions,
-                       std::optional<Box> box, std::optional<int> threads) {
-                      self.cast<PyFrameAnalysis&>().compute(positions, box, threads);
-                      return self;
-                    },
-                    py::arg("positions"), py::kw_only(), py::arg("box") = py::none(), py::arg("threads") = py::none(),
-                    R"(Analyse one frame; returns self.
+  auto fa =
+      py::class_<PyFrameAnalysis>(m, "FrameAnalysis", kFrameAnalysisDoc)
+          .def(py::init<const Box&, double, double, double, int>(), py::arg("box"), py::arg("diameter"),
+               py::arg("rc") = 1.01, py::arg("dc") = 0.8, py::arg("xi_min") = 6)
+          .def(
+              "compute",
+              [](py::object self, const py::array_t<double, py::array::c_style | py::array::forcecast>& positions,
+                 std::optional<Box> box, std::optional<int> threads) {
+                self.cast<PyFrameAnalysis&>().compute(positions, box, threads);
+                return self;
+              },
+              py::arg("positions"), py::kw_only(), py::arg("box") = py::none(), py::arg("threads") = py::none(),
+              R"(Analyse one frame; returns self.
 
 positions  (N, 3) array, same length unit as box and diameter; x and y
            are wrapped into the periodic box
@@ -313,14 +316,22 @@ threads    OpenMP threads for this call (default: granvdw.get_num_threads())
 
 Raises granvdw.Error for what the CLI refuses (a particle outside the
 walls, coincident particles, ...).)")
-                .def_property_readonly("box", &PyFrameAnalysis::box)
-                .def_property_readonly("diameter", &PyFrameAnalysis::diameter)
-                .def_property_readonly("rc", [](const PyFrameAnalysis& s) { return s.settings().rc; })
-                .def_property_readonly("dc", [](const PyFrameAnalysis& s) { return s.settings().d_c; })
-                .def_property_readonly("xi_min", [](const PyFrameAnalysis& s) { return s.settings().xi_min; })
-                .def_property_readonly(
-                    "cutoff", [](const PyFrameAnalysis& s) { return s.analysis().cutoff(); }, "r_c d of the last frame")
-                .def_property_readonly("N", [](const PyFrameAnalysis& s) { return s.analysis().size(); });
+          .def_property_readonly("box", &PyFrameAnalysis::box)
+          .def_property_readonly("diameter", &PyFrameAnalysis::diameter)
+          .def_property_readonly("rc", [](const PyFrameAnalysis& s) { return s.settings().rc; })
+          .def_property_readonly("dc", [](const PyFrameAnalysis& s) { return s.settings().d_c; })
+          .def_property_readonly("xi_min", [](const PyFrameAnalysis& s) { return s.settings().xi_min; })
+          .def_property_readonly(
+              "cutoff", [](const PyFrameAnalysis& s) { return s.analysis().cutoff(); }, "r_c d of the last frame")
+          .def_property_readonly("N", [](const PyFrameAnalysis& s) { return s.analysis().size(); })
+          .def("__repr__", [](const PyFrameAnalysis& s) {
+            const std::string state = s.computed() ? std::to_string(s.analysis().size()) + " particles analysed"
+                                                   : std::string("no frame computed yet");
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "<granvdw.FrameAnalysis d = %g m, rc = %g d, dc = %g, xi_min = %d: %s>",
+                          s.diameter(), s.settings().rc, s.settings().d_c, s.settings().xi_min, state.c_str());
+            return std::string(buf);
+          });
   for (const ParticleField& f : particle_fields()) {
     const std::string name = f.name;
     if (name == "x" || name == "y" || name == "z") continue;

@@ -145,6 +145,14 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaises(IndexError):
             t[len(t)]
 
+    def test_reprs_show_the_state(self):
+        fa = granvdw.FrameAnalysis(self.traj.box(-1), self.traj.diameter)
+        self.assertIn("no frame computed yet", repr(fa))
+        fa.compute(self.traj[-1], box=self.traj.box(-1))
+        self.assertIn(f"{self.traj.n_particles} particles analysed", repr(fa))
+        self.assertIn("rc = 1.01 d", repr(fa))
+        self.assertIn(f"{len(self.traj)} frames of {self.traj.n_particles} particles", repr(self.traj))
+
     def test_thread_counts_beyond_the_limit_are_refused(self):
         # Once a dead interpreter (threads=10**6).
         with self.assertRaisesRegex(granvdw.Error, "must be 1 to"):
