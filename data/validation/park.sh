@@ -15,7 +15,8 @@ py=${PYTHON:-/usr/bin/python3}
 for name in "$@"; do
   out=out/validation/$name.h5
   [[ -f $out ]] || { echo "park: $out does not exist" >&2; exit 1; }
-  mapfile -t pids < <(pgrep -f -- "granvdw-sim .*-o $out( |$)" || true)
+  # granvdw-sim, or the copy of it a queue runs (granvdw-sim.PID)
+  mapfile -t pids < <(pgrep -f -- "granvdw-sim[^ ]* .*-o $out( |$)" || true)
   if ((${#pids[@]})); then
     kill -TERM "${pids[@]}"
     while kill -0 "${pids[@]}" 2>/dev/null; do sleep 1; done
