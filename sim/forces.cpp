@@ -30,6 +30,10 @@ inline void spin_pause() {
 #define GRANVDW_CLONES __attribute__((target("avx2")))
 #elif defined(GRANVDW_CLONE_BASELINE)
 #define GRANVDW_CLONES
+#elif defined(__clang__)
+// clang (clang-tidy's parser) has no target_clones on templates; GCC builds
+// the clones, clang-tidy checks the code.
+#define GRANVDW_CLONES
 #else
 #define GRANVDW_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif

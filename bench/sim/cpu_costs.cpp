@@ -14,6 +14,17 @@
 #include <random>
 #include <vector>
 
+// Keeps a value in a register so the compiler cannot fold the chain away.
+// clang (clang-tidy's parser) rejects a vector in "+v"/"+x" without the
+// target's features; a memory operand serves it the same.
+#if defined(__clang__)
+#define GRANVDW_KEEP(v) asm volatile("" : "+m"(v))
+#define GRANVDW_KEEP_X(v) asm volatile("" : "+m"(v))
+#else
+#define GRANVDW_KEEP(v) asm volatile("" : "+v"(v))
+#define GRANVDW_KEEP_X(v) asm volatile("" : "+x"(v))
+#endif
+
 namespace {
 
 constexpr long kReps = 200000;  // ~1 ms a sample: short enough to fit between preemptions
@@ -55,12 +66,12 @@ double chains(bool chain, V start, Op op) {
     for (long r = 0; r < kReps; ++r) {
       if (chain) {
         v[0] = op(v[0]);
-        asm volatile("" : "+v"(v[0]));
+        GRANVDW_KEEP(v[0]);
       } else {
 #pragma GCC unroll 12
         for (int c = 0; c < kChains; ++c) {
           v[c] = op(v[c]);
-          asm volatile("" : "+v"(v[c]));
+          GRANVDW_KEEP(v[c]);
         }
       }
     }
@@ -94,7 +105,7 @@ double gather_zmm(const double* t, const std::uint32_t* idx) {
         acc = _mm512_add_pd(acc, _mm512_i32gather_pd(v, t, 8));
       }
   });
-  asm volatile("" : "+v"(acc));
+  GRANVDW_KEEP(acc);
   return s / kReps;
 }
 
@@ -107,7 +118,7 @@ double gather_ymm(const double* t, const std::uint32_t* idx) {
         acc = _mm256_add_pd(acc, _mm256_i32gather_pd(t, v, 8));
       }
   });
-  asm volatile("" : "+x"(acc));
+  GRANVDW_KEEP_X(acc);
   return s / kReps;
 }
 
@@ -123,7 +134,7 @@ double gather_emulated(const double* t, const std::uint32_t* idx) {
         acc = _mm256_add_pd(acc, _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1));
       }
   });
-  asm volatile("" : "+x"(acc));
+  GRANVDW_KEEP_X(acc);
   return s / kReps;
 }
 
