@@ -106,14 +106,19 @@ bool neighbours(const std::string& a, const std::string& b) {
   return a == b || a == "undecided" || b == "undecided" || n.count({a, b}) || n.count({b, a});
 }
 
+// The threshold a criterion is measured against ("noise_factor x_noise" is
+// noise_factor's).
+std::string threshold_of(const Criterion& k) {
+  return k.threshold_name == "noise_factor x_noise" ? "noise_factor" : k.threshold_name;
+}
+
 // Thresholds that name a criterion of the decisions (the others set what
 // the evidence counts).
 std::set<std::string> decision_thresholds(const std::vector<Labelled>& base) {
   std::set<std::string> names;
   for (const Labelled& l : base)
     for (const Decision& d : l.classifier.decisions())
-      for (const Criterion& k : d.criteria)
-        names.insert(k.threshold_name == "noise_factor x_noise" ? "noise_factor" : k.threshold_name);
+      for (const Criterion& k : d.criteria) names.insert(threshold_of(k));
   return names;
 }
 
@@ -122,8 +127,7 @@ double distance_to(const PhaseClassifier& c, const std::string& name) {
   double best = INFINITY;
   for (const Decision& d : c.decisions())
     for (const Criterion& k : d.criteria)
-      if (k.threshold_name == name || (name == "noise_factor" && k.threshold_name == "noise_factor x_noise"))
-        best = std::min(best, std::fabs(k.distance));
+      if (threshold_of(k) == name) best = std::min(best, std::fabs(k.distance));
   return best;
 }
 
